@@ -1,0 +1,66 @@
+cmake_minimum_required(VERSION 3.13.4)
+
+find_package(deal.II 9.4 REQUIRED
+  HINTS ${DEAL_II_DIR} ../ ../../ $ENV{DEAL_II_DIR})
+
+# meshfrac needs a deal.II with these features: fail early and clearly.
+foreach(_feature MPI P4EST TRILINOS GMSH)
+  if(NOT DEAL_II_WITH_${_feature})
+    message(FATAL_ERROR
+      "\nmeshfrac needs deal.II configured with ${_feature} "
+      "(DEAL_II_WITH_${_feature} is OFF in ${deal.II_DIR}). "
+      "On Debian 12 install the package libdeal.ii-dev, which has it.\n")
+  endif()
+endforeach()
+if(NOT DEAL_II_GMSH_WITH_API)
+  message(FATAL_ERROR
+    "\nmeshfrac needs deal.II built against the gmsh API (DEAL_II_GMSH_WITH_API).\n")
+endif()
+
+deal_ii_initialize_cached_variables()
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+project(meshfrac CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_path(GMSH_INCLUDE_DIR gmsh.h)
+find_library(GMSH_LIBRARY gmsh)
+if(NOT GMSH_INCLUDE_DIR OR NOT GMSH_LIBRARY)
+  message(FATAL_ERROR "\nmeshfrac needs the gmsh C++ API (Debian package libgmsh-dev).\n")
+endif()
+
+# Executables go straight into the build directory (the contract allows build/ or build/bin/).
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+
+# One shared library with everything but the thin mains.
+file(GLOB_RECURSE MESHFRAC_LIBRARY_SOURCES CONFIGURE_DEPENDS
+  ${CMAKE_SOURCE_DIR}/source/*.cc)
+list(FILTER MESHFRAC_LIBRARY_SOURCES EXCLUDE REGEX "/source/main/")
+# The target is meshfrac_library (the executable is called meshfrac); the file is
+# libmeshfrac.so.
+add_library(meshfrac_library SHARED ${MESHFRAC_LIBRARY_SOURCES})
+set_target_properties(meshfrac_library PROPERTIES OUTPUT_NAME meshfrac)
+target_include_directories(meshfrac_library PUBLIC ${CMAKE_SOURCE_DIR}/include)
+target_include_directories(meshfrac_library SYSTEM PUBLIC ${GMSH_INCLUDE_DIR})
+target_link_libraries(meshfrac_library Eigen3::Eigen ${GMSH_LIBRARY})
+deal_ii_setup_target(meshfrac_library)
+
+# Thin executables: one per file in source/main/.
+file(GLOB MESHFRAC_MAINS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/source/main/*.cc)
+foreach(_main ${MESHFRAC_MAINS})
+  get_filename_component(_name ${_main} NAME_WE)
+  add_executable(${_name} ${_main})
+  target_link_libraries(${_name} meshfrac_library)
+  deal_ii_setup_target(${_name})
+endforeach()
+
+enable_testing()
+add_subdirectory(tests)

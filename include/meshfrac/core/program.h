@@ -1,0 +1,48 @@
+#ifndef meshfrac_core_program_h
+#define meshfrac_core_program_h
+
+#include <deal.II/base/parameter_handler.h>
+
+#include <functional>
+#include <string>
+
+namespace meshfrac
+{
+  /**
+   * What an executable does with its parameters: declare them, and run once
+   * they are parsed.
+   */
+  struct ProgramDescription
+  {
+    /// The executable's name, used in messages ("NAME: error: ...").
+    std::string name;
+    /// One sentence for --help.
+    std::string purpose;
+    /// Declare every entry (with documentation) in the handler.
+    std::function<void(dealii::ParameterHandler &)> declare_parameters;
+    /// Parse, validate and run. Throws InputError on bad input.
+    std::function<void(dealii::ParameterHandler &, const std::string &)> run;
+  };
+
+  /**
+   * The common entry point of all meshfrac executables: initialises MPI,
+   * handles `--print-parameters` and `--help`, reads the parameter file named
+   * on the command line and calls ProgramDescription::run. Every error ends
+   * as one line "NAME: error: ..." on stderr (printed by rank 0) and a
+   * non-zero return value; the function never lets an exception escape.
+   */
+  int
+  run_program(int argc, char **argv, const ProgramDescription &program);
+
+  /**
+   * The same without MPI initialisation, for callers that already hold an
+   * MPI_InitFinalize object (the test driver). Returns the exit status and
+   * stores the error line (empty on success) in @p error_message.
+   */
+  int
+  run_program_initialized(const std::vector<std::string> &arguments,
+                          const ProgramDescription       &program,
+                          std::string                    &error_message);
+} // namespace meshfrac
+
+#endif

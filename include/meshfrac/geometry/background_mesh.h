@@ -1,0 +1,51 @@
+#ifndef meshfrac_geometry_background_mesh_h
+#define meshfrac_geometry_background_mesh_h
+
+#include <deal.II/base/types.h>
+
+#include <deal.II/distributed/tria.h>
+
+#include <map>
+#include <string>
+
+namespace meshfrac
+{
+  namespace Geometry
+  {
+    /**
+     * Read a gmsh .msh file into @p triangulation (every rank reads the whole
+     * coarse mesh; p4est then partitions it). Throws std::runtime_error if a
+     * cell is not a hexahedron.
+     */
+    void
+    read_background_mesh(const std::string                         &msh_file,
+                         dealii::parallel::distributed::Triangulation<3> &triangulation);
+
+    /**
+     * What the background mesh measures, summed over all ranks.
+     */
+    struct MeshMeasures
+    {
+      /// Number of active cells.
+      dealii::types::global_cell_index n_cells = 0;
+      /// Number of hexahedral active cells (equal to n_cells for a valid mesh).
+      dealii::types::global_cell_index n_hexahedra = 0;
+      /// Sum of JxW over all cells (trilinear mapping, exact Gauss rule).
+      double material_volume = 0;
+      /// Area of the boundary faces of each boundary id.
+      std::map<dealii::types::boundary_id, double> boundary_areas;
+      /// Smallest and largest cell diameter.
+      double min_cell_diameter = 0;
+      double max_cell_diameter = 0;
+    };
+
+    /**
+     * Measure the locally owned cells of @p triangulation with Gauss
+     * quadrature on the trilinear (MappingQ1) geometry and sum over the ranks.
+     */
+    MeshMeasures
+    measure_mesh(const dealii::parallel::distributed::Triangulation<3> &triangulation);
+  } // namespace Geometry
+} // namespace meshfrac
+
+#endif

@@ -1,0 +1,57 @@
+#ifndef meshfrac_postprocess_output_parameters_h
+#define meshfrac_postprocess_output_parameters_h
+
+#include <deal.II/base/parameter_handler.h>
+
+#include <string>
+#include <vector>
+
+namespace meshfrac
+{
+  namespace Postprocess
+  {
+    /**
+     * A strain gauge: the true hoop strain is recorded at the mid-wall point
+     * at this axial position and angle.
+     */
+    struct GaugePoint
+    {
+      std::string name;
+      double      axial_position;
+      double      angle_degrees;
+    };
+
+    /**
+     * Subsection Output (the output directory itself is the top-level entry
+     * "Output directory").
+     */
+    struct OutputParameters
+    {
+      std::vector<GaugePoint> gauge_points;
+
+      /// Declare subsection Output in @p prm.
+      static void
+      declare(dealii::ParameterHandler &prm);
+
+      /// Read the values from @p prm (throws InputError on a malformed gauge).
+      void
+      parse(dealii::ParameterHandler &prm);
+
+      /**
+       * Throw an InputError if a gauge lies outside the tube of length
+       * @p tube_length.
+       */
+      void
+      validate(double tube_length) const;
+    };
+
+    /**
+     * Parse "name:axial position:angle, ..." (the format of Output/Gauge
+     * points) into gauges; throws InputError naming the bad item.
+     */
+    std::vector<GaugePoint>
+    parse_gauge_points(const std::string &text);
+  } // namespace Postprocess
+} // namespace meshfrac
+
+#endif

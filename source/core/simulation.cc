@@ -1,0 +1,129 @@
+#include <deal.II/base/conditional_ostream.h>
+#include <deal.II/base/mpi.h>
+#include <deal.II/base/timer.h>
+
+#include <deal.II/distributed/tria.h>
+
+#include <meshfrac/core/input_error.h>
+#include <meshfrac/core/json_summary.h>
+#include <meshfrac/core/mpi_tools.h>
+#include <meshfrac/core/parameter_file.h>
+#include <meshfrac/core/simulation.h>
+#include <meshfrac/geometry/background_mesh.h>
+#include <meshfrac/geometry/boundary_ids.h>
+#include <meshfrac/geometry/notched_tube_mesher.h>
+#include <meshfrac/geometry/tube_closed_form.h>
+#include <meshfrac/postprocess/mesh_output.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+
+namespace meshfrac
+{
+  Simulation::Simulation(const dealii::ParameterHandler &prm,
+                         const Parameters               &parameters)
+    : prm(prm)
+    , parameters(parameters)
+  {}
+
+
+
+  void
+  Simulation::declare_parameters(dealii::ParameterHandler &prm)
+  {
+    Parameters::declare(prm);
+  }
+
+
+
+  void
+  Simulation::run_from_parameters(dealii::ParameterHandler &prm, const std::string &)
+  {
+    Parameters parameters;
+    parameters.parse(prm);
+    Simulation(prm, parameters).run();
+  }
+
+
+
+  void
+  Simulation::check_availability() const
+  {
+    const auto &solver = parameters.solver;
+    require_input(solver.method != "Mindlin shell",
+                  "Solver/Method = Mindlin shell is not available yet");
+    require_input(solver.analysis != "static",
+                  "Solver/Analysis = static is not available yet");
+    require_input(solver.mesh_only(),
+                  describe_entry("Solver/End time", solver.end_time) +
+                    ": time integration (Solver/Analysis = explicit dynamics) is not "
+                    "available yet; set End time = 0 for a mesh-only run");
+  }
+
+
+
+  void
+  Simulation::run()
+  {
+    using namespace dealii;
+    const MPI_Comm     comm = MPI_COMM_WORLD;
+    ConditionalOStream pout(std::cout, Utilities::MPI::this_mpi_process(comm) == 0);
+    Timer              timer(comm, true);
+
+    check_availability();
+
+    const std::filesystem::path directory(parameters.output_directory);
+    const std::string           msh_file = (directory / "tube.msh").string();
+    run_on_root(comm, [&]() {
+      try
+        {
+          std::filesystem::create_directories(directory);
+        }
+      catch (const std::exception &)
+        {
+          throw InputError("Output directory = " + parameters.output_directory +
+                           ": cannot create the directory");
+        }
+      // A summary from an earlier run must not pass for this run's result.
+      std::filesystem::remove(directory / "summary.json");
+      std::ofstream out(directory / "parameters.prm");
+      prm.print_parameters(out, ParameterHandler::PRM);
+      if (!out)
+        throw InputError("Output directory = " + parameters.output_directory +
+                         ": cannot write files there");
+      Geometry::write_notched_tube_mesh(parameters.geometry, msh_file);
+    });
+
+    parallel::distributed::Triangulation<3> triangulation(comm);
+    Geometry::read_background_mesh(msh_file, triangulation);
+    const Geometry::MeshMeasures measures = Geometry::measure_mesh(triangulation);
+    Postprocess::write_background_mesh(triangulation, directory.string());
+
+    const double exact_volume = Geometry::exact_material_volume(parameters.geometry);
+    std::vector<std::pair<std::string, double>> areas;
+    for (const auto &[id, area] : measures.boundary_areas)
+      areas.emplace_back(Geometry::BoundaryIds::name(id), area);
+
+    pout << "meshfrac: background mesh: " << measures.n_cells << " hexahedra, "
+         << "material volume " << std::setprecision(8) << measures.material_volume
+         << " m^3 (exact " << exact_volume << ", relative difference "
+         << std::setprecision(3) << (measures.material_volume - exact_volume) / exact_volume
+         << ")\n"
+         << "meshfrac: End time = 0: mesh written to " << directory.string() << "/\n";
+
+    JsonSummary summary;
+    summary.set("analysis", "mesh only");
+    summary.set("n_mpi_ranks", Utilities::MPI::n_mpi_processes(comm));
+    summary.set("n_cells", static_cast<std::int64_t>(measures.n_cells));
+    summary.set("material_volume", measures.material_volume);
+    summary.set("exact_material_volume", exact_volume);
+    summary.set("boundary_areas", areas);
+    summary.set("min_cell_diameter", measures.min_cell_diameter);
+    summary.set("max_cell_diameter", measures.max_cell_diameter);
+    summary.set("steps", static_cast<std::int64_t>(0));
+    summary.set("wall_time_s", timer.wall_time());
+    run_on_root(comm, [&]() { summary.write((directory / "summary.json").string()); });
+  }
+} // namespace meshfrac

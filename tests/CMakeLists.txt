@@ -1,0 +1,12 @@
+# deal.II-style tests: NAME.cc or NAME.prm with NAME.output (and NAME.mpirun=N.output).
+# .cc tests link libmeshfrac; .prm tests run through meshfrac-test-driver, which
+# runs meshfrac in-process and writes the checked quantities to "output".
+set(TEST_LIBRARIES meshfrac_library)
+set(TEST_TARGET meshfrac-test-driver)
+include_directories(${CMAKE_CURRENT_SOURCE_DIR})
+add_executable(meshfrac-test-driver ${CMAKE_CURRENT_SOURCE_DIR}/driver/meshfrac_test_driver.cc)
+target_link_libraries(meshfrac-test-driver meshfrac_library)
+deal_ii_setup_target(meshfrac-test-driver)
+add_compile_definitions(MESHFRAC_BINARY_DIR="${CMAKE_BINARY_DIR}"
+                        MESHFRAC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+deal_ii_pickup_tests()
