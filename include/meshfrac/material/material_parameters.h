@@ -2,7 +2,6 @@
 #define meshfrac_material_material_parameters_h
 
 #include <deal.II/base/parameter_handler.h>
-
 #include <string>
 
 namespace meshfrac
@@ -11,16 +10,56 @@ namespace meshfrac
   {
     /**
      * Subsection Material: the bulk constitutive model and its constants
-     * (physics.md section 3; defaults are Al 6061-T6).
+     * (physics.md section 3; defaults are Al 6061-T6). The entries document
+     * where each default comes from; the constants that the paper does not
+     * give are listed in doc/material.md.
      */
     struct MaterialParameters
     {
-      /// "elastic" or "Zhou viscoplastic".
-      std::string model = "Zhou viscoplastic";
-      double      youngs_modulus  = 69e9;
-      double      poissons_ratio  = 0.33;
-      double      density         = 2719;
-      double      yield_stress    = 275e6;
+      /// "elastic", "rate-independent J2" or "Zhou viscoplastic".
+      std::string model          = "Zhou viscoplastic";
+      double      youngs_modulus = 69e9;
+      double      poissons_ratio = 0.33;
+      double      density        = 2719;
+      double      yield_stress   = 275e6;
+
+      /// eps0 of the hardening law g = sigma0 (1 + epsbar/eps0)^N ...
+      double reference_strain = 0.001;
+      /// N = 1/n of the hardening law.
+      double strain_hardening_exponent = 0.07;
+      /// m of the power law epsbar_dot = epsdot0 (sigmabar/g)^m.
+      double rate_sensitivity_exponent = 100;
+      /// epsdot0 [1/s].
+      double reference_strain_rate = 1e-3;
+      /// delta of the thermal softening factor 1 - delta (exp((T-T0)/kappa) -
+      /// 1).
+      double thermal_softening_delta = 0.8;
+      /// kappa [K].
+      double thermal_softening_kappa = 500;
+      /// T0 [K], the temperature of E0, nu0, sigma0 and alpha0.
+      double reference_temperature = 293;
+      /// Temperature of the undeformed material [K].
+      double initial_temperature = 293;
+      /// beta, the fraction of plastic work converted into heat.
+      double taylor_quinney_coefficient = 0.9;
+      /// c_p [J/(kg K)].
+      double specific_heat = 896;
+      /// alpha0 [1/K].
+      double thermal_expansion = 2.2e-5;
+
+      /// @name Temperature coefficients of paper eq. 18 (dT = T - T0)
+      /// @{
+      /// E(T) = E0 - c1 dT - c2 dT^2: c1 [Pa/K].
+      double youngs_modulus_linear_coefficient = 1.6e6;
+      /// c2 [Pa/K^2].
+      double youngs_modulus_quadratic_coefficient = 1e5;
+      /// nu(T) = nu0 + c dT: c [1/K].
+      double poissons_ratio_coefficient = 5e-5;
+      /// sigma0(T) = sigma0 - c dT^2: c [Pa/K^2].
+      double yield_stress_quadratic_coefficient = 1.5e3;
+      /// alpha(T) = alpha0 + c dT: c [1/K^2].
+      double thermal_expansion_coefficient = 1.6e-8;
+      /// @}
 
       /// Declare subsection Material in @p prm.
       static void

@@ -1,0 +1,61 @@
+#ifndef meshfrac_material_incremental_kinematics_h
+#define meshfrac_material_incremental_kinematics_h
+
+#include <deal.II/base/symmetric_tensor.h>
+#include <deal.II/base/tensor.h>
+
+namespace meshfrac
+{
+  namespace Material
+  {
+    /**
+     * The kinematics of one step from F_n to F_{n+1} for an objective
+     * integration of a Jaumann-rate law: the strain increment D dt and the
+     * incremental rotation that carries the old stress to the new
+     * configuration.
+     */
+    struct IncrementalKinematics
+    {
+      /// Delta eps = sym(Delta L), the rate of deformation times dt.
+      dealii::SymmetricTensor<2, 3> strain_increment;
+      /// The incremental rotation R (orthogonal to round-off).
+      dealii::Tensor<2, 3> rotation;
+    };
+
+
+
+    /**
+     * The algorithm of Hughes and Winget (IJNME 15, 1980): the velocity
+     * gradient times dt at the mid-step configuration,
+     *
+     *     Delta L = (F_{n+1} - F_n) F_{n+1/2}^{-1},   F_{n+1/2} = (F_n +
+     * F_{n+1})/2,
+     *
+     * its symmetric part as the strain increment and the Cayley transform of
+     * its skew part Delta W as the rotation,
+     *
+     *     R = (I - Delta W / 2)^{-1} (I + Delta W / 2).
+     *
+     * The stress update tau_{n+1} = R tau_n R^T + C : Delta eps (- plastic
+     * and thermal parts) is then a second-order accurate integration of the
+     * Jaumann rate, and incrementally objective: for a rigid increment
+     * F_{n+1} = Q F_n, Delta eps = 0 and R = Q exactly (to round-off), so a
+     * rigid rotation of any size leaves the stress invariants unchanged.
+     */
+    inline IncrementalKinematics
+    hughes_winget_increment(const dealii::Tensor<2, 3> &old_deformation,
+                            const dealii::Tensor<2, 3> &new_deformation)
+    {
+      const dealii::Tensor<2, 3> increment =
+        (new_deformation - old_deformation) *
+        dealii::invert(0.5 * (old_deformation + new_deformation));
+      const dealii::Tensor<2, 3> half_spin =
+        0.25 * (increment - dealii::transpose(increment));
+      const dealii::Tensor<2, 3> identity(dealii::unit_symmetric_tensor<3>());
+      return {dealii::symmetrize(increment),
+              dealii::invert(identity - half_spin) * (identity + half_spin)};
+    }
+  } // namespace Material
+} // namespace meshfrac
+
+#endif
