@@ -1,3 +1,4 @@
+#include <meshfrac/core/input_error.h>
 #include <meshfrac/loading/loading_parameters.h>
 
 namespace meshfrac
@@ -10,17 +11,51 @@ namespace meshfrac
       using namespace dealii::Patterns;
       prm.enter_subsection("Loading");
       {
-        prm.declare_entry("Model", "Taylor wave",
-                          Selection("constant pressure|Taylor wave|pressure table"),
-                          "Wall pressure on the inner surface (a follower load): a "
-                          "uniform pressure, the closed-form Taylor-Zeldovich detonation "
-                          "wave ignited at x = 0, or a p(x, t) table written by "
-                          "meshfrac-detonation.");
-        prm.declare_entry("Pressure", "0", Double(0),
-                          "Constant pressure [Pa] (Model = constant pressure).");
-        prm.declare_entry("Ramp time", "0", Double(0),
-                          "The constant pressure grows linearly from 0 to its value over "
-                          "this time [s]; 0 = suddenly applied.");
+        prm.declare_entry(
+          "Model",
+          "Taylor wave",
+          Selection("constant pressure|Taylor wave|pressure table"),
+          "Wall pressure on the inner surface (a follower load): a "
+          "uniform pressure, the closed-form Taylor-Zeldovich detonation "
+          "wave ignited at x = 0 at t = 0 for the gas of subsection Gas, "
+          "or a p(x, t) table written by meshfrac-detonation.");
+        prm.declare_entry(
+          "Pressure",
+          "0",
+          Double(0),
+          "Constant pressure [Pa] (Model = constant pressure).");
+        prm.declare_entry(
+          "Ramp time",
+          "0",
+          Double(0),
+          "The constant pressure grows linearly from 0 to its value over "
+          "this time [s]; 0 = suddenly applied.");
+        prm.declare_entry(
+          "Outside pressure",
+          "0",
+          Double(0),
+          "Pressure outside the tube [Pa], subtracted from the gas "
+          "pressure of Model = Taylor wave and pressure table (the load is "
+          "the pressure difference across the wall). 0 = vacuum outside; "
+          "the laboratory is 101325.");
+        prm.declare_entry(
+          "Table file",
+          "",
+          Anything(),
+          "Wall-pressure history p(x, t) for Model = pressure table, in "
+          "the format that meshfrac-detonation writes "
+          "(pressure_history.txt; doc/detonation.md). Its stations must "
+          "cover the tube and its times the run; its gas must be the gas "
+          "of subsection Gas.");
+        prm.declare_entry(
+          "Table axial origin",
+          "0",
+          Double(),
+          "Station position [m] in the table that corresponds to the "
+          "tube's ignition end x = 0: the tube point x reads the table at "
+          "x + origin (a tube mounted further down a longer detonation "
+          "tube).");
+        GasParameters::declare(prm);
       }
       prm.leave_subsection();
     }
@@ -32,11 +67,18 @@ namespace meshfrac
     {
       prm.enter_subsection("Loading");
       {
-        model     = prm.get("Model");
-        pressure  = prm.get_double("Pressure");
-        ramp_time = prm.get_double("Ramp time");
+        model              = prm.get("Model");
+        pressure           = prm.get_double("Pressure");
+        ramp_time          = prm.get_double("Ramp time");
+        outside_pressure   = prm.get_double("Outside pressure");
+        table_file         = prm.get("Table file");
+        table_axial_origin = prm.get_double("Table axial origin");
+        gas.parse(prm, "Loading/Gas");
       }
       prm.leave_subsection();
+      require_input(model != "pressure table" || !table_file.empty(),
+                    "Loading/Table file must name a file for Loading/Model = "
+                    "pressure table");
     }
   } // namespace Loading
 } // namespace meshfrac

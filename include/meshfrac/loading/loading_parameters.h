@@ -2,7 +2,7 @@
 #define meshfrac_loading_loading_parameters_h
 
 #include <deal.II/base/parameter_handler.h>
-
+#include <meshfrac/loading/gas_parameters.h>
 #include <string>
 
 namespace meshfrac
@@ -11,6 +11,10 @@ namespace meshfrac
   {
     /**
      * Subsection Loading: the pressure on the inner surface of the tube.
+     * Axial positions are measured from the ignition end (x = 0) of the
+     * tube. The gas description (subsection Loading/Gas) is shared by the
+     * Taylor wave, which is computed from it, and the pressure table, whose
+     * recorded gas must agree with it.
      */
     struct LoadingParameters
     {
@@ -18,12 +22,21 @@ namespace meshfrac
       std::string model     = "Taylor wave";
       double      pressure  = 0;
       double      ramp_time = 0;
+      /// Pressure outside the tube, subtracted from the gas pressure of the
+      /// Taylor wave and of the table [Pa].
+      double outside_pressure = 0;
+      /// The p(x, t) file of Model = pressure table.
+      std::string table_file;
+      /// The table's axial coordinate of the tube's ignition end x = 0 [m].
+      double table_axial_origin = 0;
+      /// Subsection Loading/Gas.
+      GasParameters gas;
 
       /// Declare subsection Loading in @p prm.
       static void
       declare(dealii::ParameterHandler &prm);
 
-      /// Read the values from @p prm.
+      /// Read the values from @p prm and validate them (throws InputError).
       void
       parse(dealii::ParameterHandler &prm);
     };

@@ -1,0 +1,72 @@
+#ifndef meshfrac_loading_detonation_run_h
+#define meshfrac_loading_detonation_run_h
+
+#include <deal.II/base/parameter_handler.h>
+#include <meshfrac/loading/detonation_parameters.h>
+#include <meshfrac/loading/pressure_table.h>
+#include <meshfrac/loading/two_gamma_gas.h>
+#include <ostream>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace meshfrac
+{
+  namespace Loading
+  {
+    /**
+     * What a detonation run computes: the CJ state, the wall-pressure table,
+     * the front trajectory and the quantities measured on them.
+     */
+    struct DetonationResult
+    {
+      CJState       cj;
+      PressureTable table;
+      /// (time, front position) at the table's times until the front is
+      /// within 5% of the far end. The front is the foremost point where the
+      /// pressure crosses p1 + (P_CJ - p1) / 2 (linear between cells).
+      std::vector<std::pair<double, double>> front;
+      /// Least-squares slope of the front positions between 20% and 80% of
+      /// the tube length (NaN if the front did not get there).
+      double measured_front_speed;
+      /// Mean pressure at the closed end x = 0 over 0.5 .. 1 L / U_CJ (the
+      /// Taylor-Zeldovich plateau; NaN if the run ends earlier).
+      double plateau_pressure;
+      /// (final - initial) / initial of the total mass and energy.
+      double       mass_change;
+      double       energy_change;
+      unsigned int n_steps;
+      double       cell_size;
+      /// Wall time of the time loop [s].
+      double wall_time;
+    };
+
+
+
+    /**
+     * Run the reactive Euler solver for @p parameters and record the wall
+     * pressure at the stations every output interval; progress lines go to
+     * @p progress (step, simulated time, wall time, estimated time left)
+     * every Output/Progress interval seconds. Serial.
+     */
+    DetonationResult
+    simulate_detonation(const DetonationParameters &parameters,
+                        std::ostream               &progress);
+
+    /// Declare the parameters of meshfrac-detonation.
+    void
+    declare_detonation_parameters(dealii::ParameterHandler &prm);
+
+    /**
+     * meshfrac-detonation's run (for run_program): parse @p prm, simulate on
+     * MPI rank 0 and write to the output directory summary.json,
+     * pressure_history.txt, front.csv, parameters.prm and the plots. Every
+     * file is written to a temporary name first and renamed when complete;
+     * a summary of an earlier run is removed before the run starts.
+     */
+    void
+    run_detonation(dealii::ParameterHandler &prm, const std::string &filename);
+  } // namespace Loading
+} // namespace meshfrac
+
+#endif
