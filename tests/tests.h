@@ -22,7 +22,8 @@ namespace meshfrac_test
   {
   public:
     Log()
-      : root(dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
+      : root(!mpi_initialized() ||
+             dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
     {
       if (root)
         file.open("output");
@@ -63,6 +64,14 @@ namespace meshfrac_test
     }
 
   private:
+    static bool
+    mpi_initialized()
+    {
+      int initialized = 0;
+      MPI_Initialized(&initialized);
+      return initialized != 0;
+    }
+
     const bool    root;
     std::ofstream file;
     bool          failed = false;

@@ -3,6 +3,7 @@
 
 #include <cctype>
 #include <fstream>
+#include <regex>
 #include <sstream>
 
 namespace meshfrac
@@ -65,7 +66,11 @@ namespace meshfrac
       {
         std::ostringstream info;
         e.print_info(info);
-        throw InputError(collapse_whitespace(info.str()));
+        // deal.II writes "Line <N> of file <NAME>: ..." (sometimes without the
+        // closing '>'); say "NAME:N: ..." as compilers do.
+        static const std::regex location(R"(^Line <([0-9]+)> of file <([^>:]*)>?: *)");
+        throw InputError(
+          std::regex_replace(collapse_whitespace(info.str()), location, "$2:$1: "));
       }
   }
 } // namespace meshfrac

@@ -89,7 +89,8 @@ namespace meshfrac
       // A summary from an earlier run must not pass for this run's result.
       std::filesystem::remove(directory / "summary.json");
       std::ofstream out(directory / "parameters.prm");
-      prm.print_parameters(out, ParameterHandler::PRM);
+      prm.print_parameters(out,
+                           ParameterHandler::PRM | ParameterHandler::KeepDeclarationOrder);
       if (!out)
         throw InputError("Output directory = " + parameters.output_directory +
                          ": cannot write files there");
