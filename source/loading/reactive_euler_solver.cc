@@ -4,6 +4,7 @@
 #include <meshfrac/loading/reactive_euler_solver.h>
 #include <sstream>
 #include <stdexcept>
+#include <string>
 
 namespace meshfrac
 {
@@ -358,13 +359,17 @@ namespace meshfrac
           if (!(w.density > 0) || !(w.pressure > 0) || !std::isfinite(U[i][2]))
             {
               std::ostringstream message;
-              message
-                << "the gas solution became unphysical (density " << w.density
-                << " kg/m^3, pressure " << w.pressure << " Pa) in cell " << i
-                << " at x = " << cell_centre(i) << " m, " << stage
-                << " of step " << steps + 1 << " (t = " << current_time
-                << " s); reduce Numerics/CFL number or use Numerics/Limiter = "
-                   "minmod";
+              message << "the gas solution became unphysical (density "
+                      << w.density << " kg/m^3, pressure " << w.pressure
+                      << " Pa) in cell " << i << " at x = " << cell_centre(i)
+                      << " m";
+              if (std::string(stage) == "initial state")
+                message << " of the initial state";
+              else
+                message << ", " << stage << " of step " << steps + 1
+                        << " (t = " << current_time
+                        << " s): the run is unstable; reduce Numerics/CFL "
+                           "number or use Numerics/Limiter = minmod";
               throw std::runtime_error(message.str());
             }
         }
