@@ -35,6 +35,45 @@ namespace meshfrac_test
     double temperature;
   };
 
+  /// g(epsbar, T) of the Zhou model, written out from physics.md.
+  inline double
+  flow_stress(const meshfrac::Material::MaterialParameters &p,
+              const double                                  epsbar,
+              const double                                  temperature)
+  {
+    const double dT = temperature - p.reference_temperature;
+    return (p.yield_stress - p.yield_stress_quadratic_coefficient * dT * dT) *
+           std::pow(1 + epsbar / p.reference_strain,
+                    p.strain_hardening_exponent) *
+           (1 - p.thermal_softening_delta *
+                  (std::exp(dT / p.thermal_softening_kappa) - 1));
+  }
+
+
+
+  /**
+   * Linear interpolation of value(record) at the equivalent plastic strain
+   * @p epsbar in a history whose plastic strain increases.
+   */
+  template <typename Record, typename Value>
+  double
+  at_plastic_strain(const std::vector<Record> &records,
+                    const double               epsbar,
+                    const Value               &value)
+  {
+    for (std::size_t i = 1; i < records.size(); ++i)
+      if (records[i].equivalent_plastic_strain >= epsbar)
+        {
+          const double e0 = records[i - 1].equivalent_plastic_strain,
+                       e1 = records[i].equivalent_plastic_strain;
+          const double w  = (epsbar - e0) / (e1 - e0);
+          return (1 - w) * value(records[i - 1]) + w * value(records[i]);
+        }
+    return value(records.back());
+  }
+
+
+
   /// The reference at each of the increasing @p strains (the first > 0).
   inline std::vector<UniaxialReferencePoint>
   uniaxial_stress_reference(const meshfrac::Material::MaterialParameters &p,
@@ -52,11 +91,7 @@ namespace meshfrac_test
       const double nu = p.poissons_ratio + p.poissons_ratio_coefficient * dT;
       const double alpha =
         p.thermal_expansion + p.thermal_expansion_coefficient * dT;
-      const double g =
-        (p.yield_stress - p.yield_stress_quadratic_coefficient * dT * dT) *
-        std::pow(1 + y[1] / p.reference_strain, p.strain_hardening_exponent) *
-        (1 - p.thermal_softening_delta *
-               (std::exp(dT / p.thermal_softening_kappa) - 1));
+      const double g = flow_stress(p, y[1], y[2]);
       const double plastic =
         y[0] > 0 ? p.reference_strain_rate / strain_rate *
                      std::pow(y[0] / g, p.rate_sensitivity_exponent) :
@@ -117,7 +152,10 @@ namespace meshfrac_test
                     next[c] += s < 6 ? h * a[6][s] * k[s][c] : 0.;
                     e += h * error_weights[s] * k[s][c];
                   }
-                error = std::max(error, std::abs(e) / scale[c]);
+                // A stage that overflows the power law rejects the step.
+                const double relative = std::abs(e) / scale[c];
+                error =
+                  std::isfinite(relative) ? std::max(error, relative) : 1e300;
               }
             if (error <= tolerance)
               {

@@ -103,6 +103,7 @@ namespace meshfrac
            state.equivalent_plastic_strain,
            state.temperature,
            plastic_work,
+           dealii::determinant(old_deformation),
            sigma});
       };
       record(0, 0);

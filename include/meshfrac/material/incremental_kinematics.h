@@ -31,16 +31,22 @@ namespace meshfrac
      *     Delta L = (F_{n+1} - F_n) F_{n+1/2}^{-1},   F_{n+1/2} = (F_n +
      * F_{n+1})/2,
      *
-     * its symmetric part as the strain increment and the Cayley transform of
-     * its skew part Delta W as the rotation,
+     * with skew part Delta W, and the Cayley transforms
      *
-     *     R = (I - Delta W / 2)^{-1} (I + Delta W / 2).
+     *     R = (I - Delta W / 2)^{-1} (I + Delta W / 2),
+     *     R_half = (I - Delta W / 4)^{-1} (I + Delta W / 4)
      *
+     * of the step and of its second half. The strain increment is the
+     * mid-step rate of deformation sym(Delta L) carried to the end of the
+     * step, R_half sym(Delta L) R_half^T; the old stress is carried by R.
      * The stress update tau_{n+1} = R tau_n R^T + C : Delta eps (- plastic
      * and thermal parts) is then a second-order accurate integration of the
-     * Jaumann rate, and incrementally objective: for a rigid increment
-     * F_{n+1} = Q F_n, Delta eps = 0 and R = Q exactly (to round-off), so a
-     * rigid rotation of any size leaves the stress invariants unchanged.
+     * Jaumann rate (carrying the increment by R_half instead of leaving it
+     * unrotated removes the first-order error W Delta tau dt / 2 of the
+     * original scheme; for isotropic C it is the same as rotating the stress
+     * increment). It is incrementally objective: for a rigid increment
+     * F_{n+1} = Q F_n, sym(Delta L) = 0 and R = Q exactly (to round-off), so
+     * a rigid rotation of any size leaves the stress invariants unchanged.
      */
     inline IncrementalKinematics
     hughes_winget_increment(const dealii::Tensor<2, 3> &old_deformation,
@@ -49,11 +55,17 @@ namespace meshfrac
       const dealii::Tensor<2, 3> increment =
         (new_deformation - old_deformation) *
         dealii::invert(0.5 * (old_deformation + new_deformation));
-      const dealii::Tensor<2, 3> half_spin =
-        0.25 * (increment - dealii::transpose(increment));
+      const dealii::Tensor<2, 3> quarter_spin =
+        0.125 * (increment - dealii::transpose(increment));
       const dealii::Tensor<2, 3> identity(dealii::unit_symmetric_tensor<3>());
-      return {dealii::symmetrize(increment),
-              dealii::invert(identity - half_spin) * (identity + half_spin)};
+      const dealii::Tensor<2, 3> half_rotation =
+        dealii::invert(identity - quarter_spin) * (identity + quarter_spin);
+      return {dealii::symmetrize(
+                half_rotation *
+                dealii::Tensor<2, 3>(dealii::symmetrize(increment)) *
+                dealii::transpose(half_rotation)),
+              dealii::invert(identity - 2 * quarter_spin) *
+                (identity + 2 * quarter_spin)};
     }
   } // namespace Material
 } // namespace meshfrac

@@ -27,6 +27,8 @@ namespace meshfrac
       double temperature;
       /// Accumulated plastic work per unit reference volume [J/m^3].
       double plastic_work;
+      /// J = det F (the Kirchhoff stress is J times the Cauchy stress).
+      double volume_ratio;
       /// The whole Cauchy stress in the co-rotating frame [Pa].
       dealii::SymmetricTensor<2, 3> cauchy_stress;
     };
