@@ -122,6 +122,7 @@ main(int argc, char **argv)
   a.notch_axial_position          = 0.04;
   a.cell_size                     = 2e-3;
   a.cells_through_thickness       = 2;
+  a.far_field_cell_size           = 0;
   check_geometry(log, "A", a);
 
   // B: thicker wall, deeper and wider 2 inch notch off-centre, three layers,

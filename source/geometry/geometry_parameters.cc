@@ -63,14 +63,14 @@ namespace meshfrac
           prm.declare_entry("Cell size", "1e-3", Double(),
                             "Target cell size [m] around the circumference everywhere "
                             "and axially along the notch and the refined zone.");
-          prm.declare_entry("Far-field cell size", "0", Double(0),
+          prm.declare_entry("Far-field cell size", "4e-3", Double(0),
                             "Axial cell size far from the notch [m]; the axial size "
                             "grows from Cell size to this value by Grading ratio per "
                             "cell outside the refined zone. 0 = uniform (Cell size).");
-          prm.declare_entry("Grading ratio", "1.2", Double(1),
+          prm.declare_entry("Grading ratio", "1.15", Double(1),
                             "Ratio of the lengths of axially neighbouring cells in the "
                             "graded zone (>= 1).");
-          prm.declare_entry("Refined zone length", "0.02", Double(0),
+          prm.declare_entry("Refined zone length", "0.03", Double(0),
                             "Axial length [m] on each side of the notch (or of the tube "
                             "centre without a notch) that keeps Cell size before "
                             "the grading starts.");

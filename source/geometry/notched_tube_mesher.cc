@@ -286,6 +286,7 @@ namespace meshfrac
       gmsh::model::setPhysicalName(3, tube_material_id, "tube");
 
       gmsh::option::setNumber("Mesh.MshFileVersion", 4.1);
+      gmsh::option::setNumber("Mesh.Binary", 1);
       gmsh::write(msh_file);
     }
   } // namespace Geometry

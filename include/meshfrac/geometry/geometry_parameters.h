@@ -26,9 +26,9 @@ namespace meshfrac
       unsigned int cells_through_thickness = 2;
       unsigned int cells_across_notch      = 1;
       double       cell_size               = 1e-3;
-      double       far_field_cell_size     = 0;
-      double       grading_ratio           = 1.2;
-      double       refined_zone_length     = 0.02;
+      double       far_field_cell_size     = 4e-3;
+      double       grading_ratio           = 1.15;
+      double       refined_zone_length     = 0.03;
 
       /// Declare subsection Geometry (with subsection Mesh) in @p prm.
       static void
