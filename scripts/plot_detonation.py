@@ -7,8 +7,9 @@
         time with the line U_CJ t. meshfrac-detonation calls this itself.
 
     plot_detonation.py --grid-study DIR1 DIR2 ...
-        A Markdown table of cell size, front speed, plateau pressure and wall
-        time from the summary.json of each run (doc/detonation.md).
+        A Markdown table of cell size, front speed, plateau pressure, peak
+        pressure at x = 0.457 m, L1 distance from Taylor-Zeldovich at 0.3 ms and
+        wall time of each run (doc/detonation.md).
 """
 import argparse
 import json
@@ -71,17 +72,44 @@ def plot_run(directory, stations_to_plot, cj_speed, cj_pressure):
     finish(fig, ax, "front position [m]", os.path.join(directory, "front.png"))
 
 
-def grid_study(directories):
-    print("| cells | dx [mm] | front speed [m/s] | error vs U_CJ | plateau [MPa] | error vs p3 | steps | wall time [s] |")
-    print("|---|---|---|---|---|---|---|---|")
+def read_gas(filename):
+    """The 'gas NAME VALUE' lines of a pressure_history.txt as a dict."""
+    with open(filename) as f:
+        return {w[1]: float(w[2]) for w in (line.split() for line in f) if len(w) == 3 and w[0] == "gas"}
+
+
+def taylor_zeldovich(x, t, s, gamma):
+    """Taylor-Zeldovich wall pressure (verification.md) from the CJ values of a summary.json."""
+    c3, u, p3 = s["taylor_plateau_sound_speed"], s["cj_velocity"], s["taylor_plateau_pressure"]
+    ratio = 1 - (gamma - 1) / (gamma + 1) * (1 - np.maximum(x / (c3 * t), 1))
+    return np.where(x > u * t, np.nan, p3 * ratio**(2 * gamma / (gamma - 1)))
+
+
+def grid_study(directories, station=0.457, time=3e-4):
+    """Markdown table: front speed, plateau, peak pressure at a station and L1 distance from
+    Taylor-Zeldovich over the fan at one time, for each run directory."""
+    print(f"| cells | dx [mm] | front speed [m/s] | vs U_CJ | plateau [MPa] | vs p3 "
+          f"| peak at x = {station} m / P_CJ | L1(p - p_TZ) / P_CJ at t = {time * 1e3:g} ms "
+          f"| steps | wall time [s] |")
+    print("|---|---|---|---|---|---|---|---|---|---|")
     for d in directories:
         with open(os.path.join(d, "summary.json")) as f:
             s = json.load(f)
+        history = os.path.join(d, "pressure_history.txt")
+        stations, times, pressures = read_history(history)
+        gamma = read_gas(history)["product_gamma"]
+        j = int(np.argmin(np.abs(stations - station)))
+        before_reflection = times < stations[-1] / s["cj_velocity"]
+        peak = pressures[before_reflection, j].max() / s["cj_pressure"]
+        n = int(np.argmin(np.abs(times - time)))
+        fan = (stations >= s["taylor_plateau_sound_speed"] * times[n]) & (stations <= s["cj_velocity"] * times[n])
+        exact = taylor_zeldovich(stations[fan], times[n], s, gamma)
+        l1 = np.mean(np.abs(pressures[n, fan] - exact)) / s["cj_pressure"]
         print(f"| {s['n_cells']} | {s['cell_size'] * 1e3:.3f} | {s['measured_front_speed']:.2f} "
               f"| {100 * (s['measured_front_speed'] / s['cj_velocity'] - 1):+.3f}% "
               f"| {s['plateau_pressure'] / 1e6:.4f} "
-              f"| {100 * (s['plateau_pressure'] / s['taylor_plateau_pressure'] - 1):+.3f}% "
-              f"| {s['steps']} | {s['wall_time_s']:.2f} |")
+              f"| {100 * (s['plateau_pressure'] / s['taylor_plateau_pressure'] - 1):+.4f}% "
+              f"| {peak:.3f} | {100 * l1:.2f}% | {s['steps']} | {s['wall_time_s']:.2f} |")
 
 
 def main():
