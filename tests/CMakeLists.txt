@@ -10,3 +10,10 @@ deal_ii_setup_target(meshfrac-test-driver)
 add_compile_definitions(MESHFRAC_BINARY_DIR="${CMAKE_BINARY_DIR}"
                         MESHFRAC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 deal_ii_pickup_tests()
+
+# OpenMPI refuses to run as root (CI containers) unless told; harmless otherwise.
+get_property(_meshfrac_tests DIRECTORY PROPERTY TESTS)
+if(_meshfrac_tests)
+  set_tests_properties(${_meshfrac_tests} PROPERTIES
+    ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+endif()
