@@ -15,8 +15,7 @@
 //    coupled scalar equations (material_reference.h): the temperature rise
 //    to 0.1% (measured 9e-5: the model lags the temperature of g and of the
 //    moduli by one step, Delta T = 0.015 K, and its work sum is the
-//    end-point rule above), the
-//    stress to 0.5% as in the isothermal test.
+//    end-point rule above), the stress to 0.5% as in the isothermal test.
 // 3. Softening lowers the curve: at 20% strain the adiabatic stress is
 //    below the isothermal one, and the drop agrees with the reference's
 //    drop (about 5%, from delta (exp(dT/kappa) - 1) at dT ~ 30 K) to 2% of
@@ -30,26 +29,20 @@
 
 using namespace meshfrac::Material;
 
-namespace
-{
-  std::vector<MaterialPointRecord>
-  run(const MaterialParameters &material, const bool adiabatic)
-  {
-    LoadingPathParameters path;
-    path.strain_rate = 1e3;
-    path.adiabatic   = adiabatic;
-    return MaterialPointDriver(material, path).run();
-  }
-} // namespace
-
 int
 main()
 {
   meshfrac_test::Log log;
   log << std::setprecision(6);
-  const MaterialParameters               material;
-  const std::vector<MaterialPointRecord> hot  = run(material, true);
-  const std::vector<MaterialPointRecord> cold = run(material, false);
+  const MaterialParameters material;
+  LoadingPathParameters    path;
+  path.strain_rate = 1e3;
+  path.adiabatic   = true;
+  const std::vector<MaterialPointRecord> hot =
+    MaterialPointDriver(material, path).run();
+  path.adiabatic = false;
+  const std::vector<MaterialPointRecord> cold =
+    MaterialPointDriver(material, path).run();
   const double heat_per_work = material.taylor_quinney_coefficient /
                                (material.density * material.specific_heat);
 
