@@ -1,0 +1,56 @@
+#ifndef meshfrac_efg_efg_parameters_h
+#define meshfrac_efg_efg_parameters_h
+
+#include <deal.II/base/parameter_handler.h>
+#include <string>
+
+namespace meshfrac
+{
+  namespace EFG
+  {
+    /**
+     * Subsection EFG: how the element-free Galerkin discretisation is built
+     * from the background mesh (particles, supports, quadrature, MLS
+     * conditioning, visibility) and the parameters of the static EFG solver.
+     */
+    struct EFGParameters
+    {
+      /// Support radius = factor x local particle spacing (physics.md 2).
+      double support_factor = 2.0;
+      /// "mesh vertices" or "cell centres".
+      std::string particle_placement = "mesh vertices";
+      /// Gauss points per direction on the background cells and faces.
+      unsigned int quadrature_order = 2;
+      /**
+       * Smallest acceptable reciprocal condition number (1-norm estimate) of
+       * the scaled MLS moment matrix; below it the fallback applies.
+       */
+      double conditioning_threshold = 1e-8;
+      /**
+       * Fallback 1: the supports of an ill-conditioned point are enlarged by
+       * this factor. Ghost particles are exchanged for the enlarged supports.
+       */
+      double fallback_support_factor = 1.5;
+      /// Remove particles behind traction-free surfaces (notch, cracks).
+      bool visibility = true;
+      /// Dimensionless Nitsche parameter beta: penalty beta E / h.
+      double nitsche_penalty = 100;
+      /// Relative residual at which the static CG solver stops.
+      double solver_tolerance = 1e-10;
+
+      /// Declare subsection EFG in @p prm.
+      static void
+      declare(dealii::ParameterHandler &prm);
+
+      /// Read the values from @p prm and validate them (throws InputError).
+      void
+      parse(dealii::ParameterHandler &prm);
+
+      /// Throw an InputError naming the entry if a value is impossible.
+      void
+      validate() const;
+    };
+  } // namespace EFG
+} // namespace meshfrac
+
+#endif

@@ -1,0 +1,172 @@
+#ifndef meshfrac_efg_particle_set_h
+#define meshfrac_efg_particle_set_h
+
+#include <deal.II/base/bounding_box.h>
+#include <deal.II/base/index_set.h>
+#include <deal.II/base/mpi.h>
+#include <deal.II/base/point.h>
+#include <deal.II/distributed/tria.h>
+#include <meshfrac/efg/efg_parameters.h>
+#include <vector>
+
+namespace meshfrac
+{
+  namespace EFG
+  {
+    /**
+     * The EFG particles of one MPI rank: the locally owned particles (local
+     * indices 0 .. n_locally_owned()-1) followed by the ghost particles
+     * (owned elsewhere, but inside the support region of a locally owned
+     * background cell). For every particle: position, volume (the volumes of
+     * all owned particles partition the material volume), support radius and
+     * global index. Locally owned particles have contiguous global indices;
+     * the degrees of freedom of global particle I are dim*I + c.
+     *
+     * Ghosts: every rank publishes boxes covering its locally owned cells;
+     * a particle whose (fallback-enlarged) support box meets a box of rank
+     * s is sent to s (Utilities::MPI::some_to_some). So a support may span
+     * any number of cell layers: the support radius is never capped.
+     */
+    template <int dim>
+    class ParticleSet
+    {
+    public:
+      /**
+       * Place the particles on the background mesh as EFGParameters say
+       * (mesh vertices or cell centres) and exchange the ghosts. Collective.
+       */
+      void
+      build(const dealii::parallel::distributed::Triangulation<dim> &tria,
+            const EFGParameters &parameters);
+
+      /**
+       * Replace the locally owned particles (e.g. by a perturbed cloud in a
+       * test) and exchange the ghosts for the region of the locally owned
+       * cells of @p tria. @p ghost_reach is the factor by which the support
+       * boxes are enlarged for the ghost exchange. Collective.
+       */
+      void
+      reinit(const dealii::parallel::distributed::Triangulation<dim> &tria,
+             std::vector<dealii::Point<dim>>                          positions,
+             std::vector<double>                                      volumes,
+             std::vector<double> support_radii,
+             double              ghost_reach);
+
+      /// Number of locally owned particles.
+      unsigned int
+      n_locally_owned() const
+      {
+        return n_owned;
+      }
+
+      /// Number of owned plus ghost particles.
+      unsigned int
+      n_local() const
+      {
+        return positions.size();
+      }
+
+      /// Number of particles on all ranks.
+      dealii::types::global_dof_index
+      n_global() const
+      {
+        return n_total;
+      }
+
+      /// Position of local particle @p i.
+      const dealii::Point<dim> &
+      position(const unsigned int i) const
+      {
+        return positions[i];
+      }
+
+      /// All positions (owned, then ghosts).
+      const std::vector<dealii::Point<dim>> &
+      get_positions() const
+      {
+        return positions;
+      }
+
+      double
+      volume(const unsigned int i) const
+      {
+        return volumes[i];
+      }
+
+      double
+      support_radius(const unsigned int i) const
+      {
+        return radii[i];
+      }
+
+      const std::vector<double> &
+      get_support_radii() const
+      {
+        return radii;
+      }
+
+      /// Global index of local particle @p i.
+      dealii::types::global_dof_index
+      global_index(const unsigned int i) const
+      {
+        return global_indices[i];
+      }
+
+      /// Global degree of freedom of component @p c of local particle @p i.
+      dealii::types::global_dof_index
+      dof(const unsigned int i, const unsigned int c) const
+      {
+        return dim * global_indices[i] + c;
+      }
+
+      /// Degrees of freedom of the locally owned particles (dim each).
+      dealii::IndexSet
+      locally_owned_dofs() const;
+
+      /// Degrees of freedom of the owned and ghost particles.
+      dealii::IndexSet
+      locally_relevant_dofs() const;
+
+      /// Largest support radius on any rank.
+      double
+      max_support_radius() const
+      {
+        return global_max_radius;
+      }
+
+      /// Sum of the volumes of the owned particles over all ranks.
+      double
+      total_volume() const;
+
+      /// Boxes covering the locally owned cells of the background mesh.
+      const std::vector<dealii::BoundingBox<dim>> &
+      owned_region() const
+      {
+        return region;
+      }
+
+      MPI_Comm
+      get_communicator() const
+      {
+        return communicator;
+      }
+
+    private:
+      void
+      exchange_ghosts(double ghost_reach);
+
+      MPI_Comm                        communicator      = MPI_COMM_WORLD;
+      unsigned int                    n_owned           = 0;
+      dealii::types::global_dof_index n_total           = 0;
+      dealii::types::global_dof_index first_index       = 0;
+      double                          global_max_radius = 0;
+      std::vector<dealii::Point<dim>> positions;
+      std::vector<double>             volumes;
+      std::vector<double>             radii;
+      std::vector<dealii::types::global_dof_index> global_indices;
+      std::vector<dealii::BoundingBox<dim>>        region;
+    };
+  } // namespace EFG
+} // namespace meshfrac
+
+#endif

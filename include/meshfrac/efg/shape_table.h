@@ -1,0 +1,163 @@
+#ifndef meshfrac_efg_shape_table_h
+#define meshfrac_efg_shape_table_h
+
+#include <deal.II/base/bounding_box.h>
+#include <deal.II/base/point.h>
+#include <deal.II/base/tensor.h>
+#include <deal.II/distributed/tria.h>
+#include <deal.II/numerics/rtree.h>
+#include <meshfrac/efg/conditioning_report.h>
+#include <meshfrac/efg/mls.h>
+#include <meshfrac/efg/neighbour_search.h>
+#include <meshfrac/efg/visibility.h>
+#include <vector>
+
+namespace meshfrac
+{
+  namespace EFG
+  {
+    /**
+     * Precomputed MLS shape data at a set of evaluation points (total
+     * Lagrangian: computed once in the reference configuration). The points
+     * come in groups - one group per locally owned background cell
+     * (reinit_cells()), per boundary face of an owned cell
+     * (reinit_boundary_faces()), or per single point (reinit_points()).
+     *
+     * Storage is flat CSR, in group order (which is the cell order):
+     * - per group: its points [group_point_start[g], group_point_start[g+1])
+     *   and the sorted union of the local particle indices of its points'
+     *   supports;
+     * - per point: position, JxW, (faces) normal, MLSStatus, and its entries
+     *   [entry_start[q], entry_start[q+1]);
+     * - per entry: the index of the particle in the group's union (so that a
+     *   solver gathers the group's particle data once), N and Grad N.
+     *
+     * update() rebuilds only the groups near new obstacles (cracks) and
+     * copies the others.
+     */
+    template <int dim>
+    class ShapeTable
+    {
+    public:
+      /// Gauss points (order per direction) of the locally owned cells.
+      void
+      reinit_cells(
+        const dealii::parallel::distributed::Triangulation<dim> &tria,
+        unsigned int                                             order);
+
+      /// Gauss points with normals on the boundary faces of owned cells.
+      void
+      reinit_boundary_faces(
+        const dealii::parallel::distributed::Triangulation<dim> &tria,
+        unsigned int                                             order);
+
+      /// One group per point of @p points (JxW = 1), e.g. the particles.
+      void
+      reinit_points(const std::vector<dealii::Point<dim>> &points);
+
+      /**
+       * Compute the shape data at all points. @p search, and @p visibility
+       * if not null, must outlive this object (update() uses them again).
+       */
+      void
+      compute(const NeighbourSearch<dim> &search,
+              const Visibility<dim>      *visibility,
+              double                      conditioning_threshold);
+
+      /**
+       * Recompute the groups with a point whose (enlarged) supports can
+       * reach one of @p changed_regions (the bounding boxes of obstacles
+       * added to the visibility since the last computation); returns the
+       * number of recomputed groups.
+       */
+      unsigned int
+      update(const std::vector<dealii::BoundingBox<dim>> &changed_regions);
+
+      unsigned int
+      n_groups() const
+      {
+        return group_point_start.size() - 1;
+      }
+
+      unsigned int
+      n_points() const
+      {
+        return points.size();
+      }
+
+      /// Number of (point, particle) entries.
+      std::size_t
+      n_entries() const
+      {
+        return values.size();
+      }
+
+      /// Group of a key (active cell index, times 2 dim plus face number
+      /// for faces, point index for points); invalid if not present.
+      unsigned int
+      group(const unsigned int key) const
+      {
+        return key < key_to_group.size() ?
+                 key_to_group[key] :
+                 dealii::numbers::invalid_unsigned_int;
+      }
+
+      /// Bytes of the shape data and geometry per evaluation point.
+      double
+      bytes_per_point() const;
+
+      /// This rank's conditioning diagnostic (use reduce() for all ranks).
+      const ConditioningReport<dim> &
+      conditioning() const
+      {
+        return report;
+      }
+
+      // Raw CSR arrays, read by EFGValues.
+      std::vector<unsigned int>           group_point_start;
+      std::vector<unsigned int>           group_particle_start;
+      std::vector<unsigned int>           group_particles;
+      std::vector<dealii::Point<dim>>     points;
+      std::vector<double>                 JxW;
+      std::vector<dealii::Tensor<1, dim>> normals;
+      std::vector<MLSStatus>              status;
+      std::vector<double>                 rcond;
+      std::vector<unsigned int>           entry_start;
+      std::vector<unsigned int>           entry_local;
+      std::vector<double>                 values;
+      std::vector<dealii::Tensor<1, dim>> gradients;
+
+    private:
+      /// Compute the groups flagged in @p recompute, copy the others.
+      void
+      rebuild(const std::vector<bool> &recompute);
+
+      /// Recount the report from status and rcond.
+      void
+      count();
+
+      /// Empty geometry for @p n_keys group keys.
+      void
+      clear_geometry(unsigned int n_keys);
+
+      /// Append the points of an FEValues or FEFaceValues as group @p key.
+      template <typename FEValuesType>
+      void
+      add_group(unsigned int key, const FEValuesType &fe_values);
+
+      /// Close the geometry: group boxes for update().
+      void
+      finish_geometry();
+
+      std::vector<unsigned int>   key_to_group;
+      const NeighbourSearch<dim> *search     = nullptr;
+      const Visibility<dim>      *visibility = nullptr;
+      double                      threshold  = 0;
+      ConditioningReport<dim>     report;
+      dealii::RTree<std::pair<dealii::BoundingBox<dim>, unsigned int>>
+        group_tree;
+    };
+  } // namespace EFG
+} // namespace meshfrac
+
+#endif

@@ -1,0 +1,117 @@
+#include <meshfrac/core/input_error.h>
+#include <meshfrac/core/parameter_file.h>
+#include <meshfrac/efg/efg_parameters.h>
+
+namespace meshfrac
+{
+  namespace EFG
+  {
+    void
+    EFGParameters::declare(dealii::ParameterHandler &prm)
+    {
+      using namespace dealii::Patterns;
+      prm.enter_subsection("EFG");
+      {
+        prm.declare_entry(
+          "Support factor",
+          "2.0",
+          Double(),
+          "Support radius of a particle = factor x local particle spacing "
+          "(the longest edge of the background cells that touch the "
+          "particle). Linear MLS in 3D needs about 1.5 .. 3.");
+        prm.declare_entry(
+          "Particle placement",
+          "mesh vertices",
+          Selection("mesh vertices|cell centres"),
+          "Where the particles are: the vertices of the background mesh "
+          "(volume = integral of the trilinear hat function, which partitions "
+          "the material volume) or the cell centres (volume = cell volume).");
+        prm.declare_entry("Quadrature order",
+                          "2",
+                          Integer(1, 10),
+                          "Gauss points per direction in every background "
+                          "cell and boundary face.");
+        prm.declare_entry(
+          "Conditioning threshold",
+          "1e-8",
+          Double(0),
+          "Smallest reciprocal condition number of the scaled MLS moment "
+          "matrix. Below it (or with fewer than dim+1 visible particles) the "
+          "supports of that point are enlarged by the Fallback support "
+          "factor; if that does not help the point gets Shepard functions "
+          "(constant basis); a point that sees no particle is dropped. Every "
+          "case is counted in the conditioning report.");
+        prm.declare_entry("Fallback support factor",
+                          "1.5",
+                          Double(),
+                          "Enlargement of the supports of an ill-conditioned "
+                          "point (must be >= 1).");
+        prm.declare_entry(
+          "Visibility",
+          "true",
+          Bool(),
+          "Remove a particle from the support of a point when the segment "
+          "between them crosses a traction-free surface (the notch's slot, "
+          "cracks).");
+        prm.declare_entry(
+          "Nitsche penalty",
+          "100",
+          Double(),
+          "Dimensionless parameter beta of the symmetric Nitsche method for "
+          "prescribed displacements: the penalty is beta E / h with h the "
+          "diameter of the background cell of the boundary face.");
+        prm.declare_entry("Solver tolerance",
+                          "1e-10",
+                          Double(),
+                          "Relative residual at which CG (AMG preconditioned) "
+                          "stops in a static analysis.");
+      }
+      prm.leave_subsection();
+    }
+
+
+
+    void
+    EFGParameters::parse(dealii::ParameterHandler &prm)
+    {
+      prm.enter_subsection("EFG");
+      {
+        support_factor          = prm.get_double("Support factor");
+        particle_placement      = prm.get("Particle placement");
+        quadrature_order        = prm.get_integer("Quadrature order");
+        conditioning_threshold  = prm.get_double("Conditioning threshold");
+        fallback_support_factor = prm.get_double("Fallback support factor");
+        visibility              = prm.get_bool("Visibility");
+        nitsche_penalty         = prm.get_double("Nitsche penalty");
+        solver_tolerance        = prm.get_double("Solver tolerance");
+      }
+      prm.leave_subsection();
+      validate();
+    }
+
+
+
+    void
+    EFGParameters::validate() const
+    {
+      require_input(support_factor > 1,
+                    describe_entry("EFG/Support factor", support_factor) +
+                      " must be larger than 1 (a support must reach the "
+                      "neighbouring particles)");
+      require_input(fallback_support_factor >= 1,
+                    describe_entry("EFG/Fallback support factor",
+                                   fallback_support_factor) +
+                      " must be at least 1");
+      require_input(nitsche_penalty > 0,
+                    describe_entry("EFG/Nitsche penalty", nitsche_penalty) +
+                      " must be positive");
+      require_input(solver_tolerance > 0 && solver_tolerance < 1,
+                    describe_entry("EFG/Solver tolerance", solver_tolerance) +
+                      " must lie in (0, 1)");
+      require_input(particle_placement == "mesh vertices" ||
+                      particle_placement == "cell centres",
+                    "EFG/Particle placement = " + particle_placement +
+                      " is not one of: mesh vertices, cell centres");
+    }
+  } // namespace EFG
+} // namespace meshfrac

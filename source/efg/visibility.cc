@@ -1,0 +1,158 @@
+#include <cmath>
+#include <meshfrac/efg/visibility.h>
+
+namespace meshfrac
+{
+  namespace EFG
+  {
+    using namespace dealii;
+    namespace bgi = boost::geometry::index;
+
+    namespace
+    {
+      /// Slab test: does the open segment a + t (b - a), 0 < t < 1, enter box?
+      template <int dim>
+      bool
+      segment_enters_box(const Point<dim>       &a,
+                         const Point<dim>       &b,
+                         const BoundingBox<dim> &box)
+      {
+        double t_enter = 0, t_exit = 1;
+        for (unsigned int d = 0; d < dim; ++d)
+          {
+            const double lower = box.get_boundary_points().first[d];
+            const double upper = box.get_boundary_points().second[d];
+            const double delta = b[d] - a[d];
+            if (delta == 0)
+              {
+                if (a[d] <= lower || a[d] >= upper)
+                  return false;
+                continue;
+              }
+            double t0 = (lower - a[d]) / delta, t1 = (upper - a[d]) / delta;
+            if (t0 > t1)
+              std::swap(t0, t1);
+            t_enter = std::max(t_enter, t0);
+            t_exit  = std::min(t_exit, t1);
+            if (t_enter >= t_exit)
+              return false;
+          }
+        return true;
+      }
+
+      /// Moeller-Trumbore: does the segment cross the closed triangle at
+      /// 0 < t < 1 (relative margin 1e-10 at both ends)?
+      bool
+      segment_crosses_triangle(const Point<3>                &a,
+                               const Point<3>                &b,
+                               const std::array<Point<3>, 3> &tri)
+      {
+        const Tensor<1, 3> e1 = tri[1] - tri[0], e2 = tri[2] - tri[0];
+        const Tensor<1, 3> dir = b - a;
+        const Tensor<1, 3> p   = cross_product_3d(dir, e2);
+        const double       det = e1 * p;
+        if (std::abs(det) <= 1e-14 * e1.norm() * e2.norm() * dir.norm())
+          return false; // parallel to the facet's plane
+        const Tensor<1, 3> s = a - tri[0];
+        const double       u = (s * p) / det;
+        if (u < 0 || u > 1)
+          return false;
+        const Tensor<1, 3> q = cross_product_3d(s, e1);
+        const double       v = (dir * q) / det;
+        if (v < 0 || u + v > 1)
+          return false;
+        const double t = (e2 * q) / det;
+        return t > 1e-10 && t < 1 - 1e-10;
+      }
+    } // namespace
+
+
+
+    template <int dim>
+    void
+    Visibility<dim>::add_void(const BoundingBox<dim> &box,
+                              const double            tolerance)
+    {
+      auto [lower, upper] = box.get_boundary_points();
+      for (unsigned int d = 0; d < dim; ++d)
+        {
+          lower[d] += tolerance;
+          upper[d] -= tolerance;
+        }
+      boxes.emplace_back(std::make_pair(lower, upper));
+      is_facet.push_back(false);
+      triangle_of.push_back(numbers::invalid_unsigned_int);
+      tree.insert(std::make_pair(boxes.back(), boxes.size() - 1));
+    }
+
+
+
+    template <int dim>
+    BoundingBox<dim>
+    Visibility<dim>::add_facet(const std::array<Point<dim>, 3> &triangle)
+    {
+      static_assert(dim == 3, "crack facets are triangles in 3D");
+      const BoundingBox<dim> box(
+        std::vector<Point<dim>>(triangle.begin(), triangle.end()));
+      boxes.push_back(box);
+      is_facet.push_back(true);
+      triangle_of.push_back(triangles.size());
+      triangles.push_back(triangle);
+      tree.insert(std::make_pair(box, boxes.size() - 1));
+      return box;
+    }
+
+
+
+    template <int dim>
+    bool
+    Visibility<dim>::may_block(const BoundingBox<dim> &box) const
+    {
+      return !boxes.empty() && tree.qbegin(bgi::intersects(box)) != tree.qend();
+    }
+
+
+
+    template <int dim>
+    bool
+    Visibility<dim>::blocked(const Point<dim> &a, const Point<dim> &b) const
+    {
+      if (boxes.empty())
+        return false;
+      const BoundingBox<dim> segment(std::vector<Point<dim>>{a, b});
+      for (auto it = tree.qbegin(bgi::intersects(segment)); it != tree.qend();
+           ++it)
+        {
+          const unsigned int o = it->second;
+          if (is_facet[o] ?
+                segment_crosses_triangle(a, b, triangles[triangle_of[o]]) :
+                segment_enters_box(a, b, boxes[o]))
+            return true;
+        }
+      return false;
+    }
+
+
+
+    void
+    add_notch_slot(const Geometry::GeometryParameters &geometry,
+                   Visibility<3>                      &visibility)
+    {
+      if (!geometry.has_notch())
+        return;
+      const double   w        = geometry.notch_width;
+      const double   r_b      = geometry.notch_bottom_radius();
+      const double   y_bottom = std::sqrt(r_b * r_b - 0.25 * w * w);
+      const double   tol      = w * w / (4 * r_b);
+      const Point<3> lower(geometry.notch_start(), y_bottom, -0.5 * w);
+      const Point<3> upper(geometry.notch_end(),
+                           geometry.outer_radius() + w,
+                           0.5 * w);
+      visibility.add_void(BoundingBox<3>(std::make_pair(lower, upper)), tol);
+    }
+
+
+
+    template class Visibility<3>;
+  } // namespace EFG
+} // namespace meshfrac
