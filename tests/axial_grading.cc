@@ -4,11 +4,10 @@
 // factor that makes them fit (which is within half a cell of 1, i.e. within
 // coarse/(2 length) for these segments).
 
-#include <meshfrac/geometry/axial_grading.h>
-
-#include <numeric>
-
 #include "tests.h"
+
+#include <meshfrac/geometry/axial_grading.h>
+#include <numeric>
 
 int
 main()
@@ -24,12 +23,15 @@ main()
                         Case{0.1, 2e-3, 2e-3, 1.0, 0.0},
                         Case{0.0127, 5e-4, 4e-3, 1.1, 0.05}})
     {
-      const auto cells = graded_cell_lengths(c.length, c.fine, c.coarse, c.ratio, c.fine_length);
-      const double sum = std::accumulate(cells.begin(), cells.end(), 0.);
+      const auto cells =
+        graded_cell_lengths(c.length, c.fine, c.coarse, c.ratio, c.fine_length);
+      const double sum   = std::accumulate(cells.begin(), cells.end(), 0.);
       const double scale = cells.front() / c.fine;
       log << "segment " << c.length << ": " << cells.size() << " cells, first "
-          << cells.front() << ", last " << cells.back() << ", scale " << scale << '\n';
-      log.check(std::abs(sum - c.length) < 1e-14 * c.length, "cells add up to the length");
+          << cells.front() << ", last " << cells.back() << ", scale " << scale
+          << '\n';
+      log.check(std::abs(sum - c.length) < 1e-14 * c.length,
+                "cells add up to the length");
       log.check(std::abs(scale - 1) <= c.coarse / (2 * c.length) + 1e-12,
                 "common scale factor within half a coarse cell");
       bool graded = true, capped = true;
@@ -39,7 +41,8 @@ main()
                    cells[i] >= cells[i - 1] * (1 - 1e-12);
           capped = capped && cells[i] <= c.coarse * scale * (1 + 1e-12);
         }
-      log.check(graded, "neighbours grow by at most the ratio and never shrink");
+      log.check(graded,
+                "neighbours grow by at most the ratio and never shrink");
       log.check(capped, "no cell exceeds the coarse size");
       double position = 0;
       bool   fine     = true;

@@ -5,18 +5,15 @@
 // place the same vertices by the same formulas; only the order of the
 // floating-point sums differs).
 
+#include "tests.h"
+
+#include <cstdlib>
 #include <deal.II/base/mpi.h>
-
 #include <deal.II/distributed/tria.h>
-
 #include <meshfrac/geometry/background_mesh.h>
 #include <meshfrac/geometry/boundary_ids.h>
 #include <meshfrac/geometry/notched_tube_mesher.h>
-
-#include <cstdlib>
 #include <sstream>
-
-#include "tests.h"
 
 using namespace dealii;
 using namespace meshfrac;
@@ -32,7 +29,9 @@ namespace
   }
 
   void
-  compare(meshfrac_test::Log &log, const std::string &label, const Geometry::GeometryParameters &g)
+  compare(meshfrac_test::Log                 &log,
+          const std::string                  &label,
+          const Geometry::GeometryParameters &g)
   {
     Geometry::write_notched_tube_mesh(g, label + "_api.msh");
     std::ostringstream command;
@@ -45,33 +44,38 @@ namespace
             << " -setnumber notch_depth " << g.notch_depth
             << " -setnumber notch_width " << g.notch_width
             << " -setnumber notch_axial_position " << g.notch_axial_position
-            << " -setnumber cells_through_thickness " << g.cells_through_thickness
-            << " -setnumber cells_across_notch " << g.cells_across_notch
-            << " -setnumber cell_size " << g.cell_size
+            << " -setnumber cells_through_thickness "
+            << g.cells_through_thickness << " -setnumber cells_across_notch "
+            << g.cells_across_notch << " -setnumber cell_size " << g.cell_size
             << " -setnumber far_field_cell_size " << g.far_field_cell_size
             << " -setnumber grading_ratio " << g.grading_ratio
-            << " -setnumber refined_zone_length " << g.refined_zone_length << " > gmsh.log 2>&1";
+            << " -setnumber refined_zone_length " << g.refined_zone_length
+            << " > gmsh.log 2>&1";
     const int status = std::system(command.str().c_str());
     log.check(status == 0, label + " gmsh -3 on the .geo file succeeds");
 
     const auto api = measure(label + "_api.msh");
     const auto geo = measure(label + "_geo.msh");
-    log << label << ": cells api " << api.n_cells << ", geo " << geo.n_cells << '\n';
+    log << label << ": cells api " << api.n_cells << ", geo " << geo.n_cells
+        << '\n';
     log.check(api.n_cells == geo.n_cells && geo.n_hexahedra == geo.n_cells,
               label + " same number of hexahedra");
     const auto close = [](const double a, const double b) {
       return std::abs(a - b) <= 1e-12 * std::abs(a);
     };
-    log << label << ": volume api " << api.material_volume << ", geo " << geo.material_volume
-        << '\n';
-    log.check(close(api.material_volume, geo.material_volume), label + " same volume");
+    log << label << ": volume api " << api.material_volume << ", geo "
+        << geo.material_volume << '\n';
+    log.check(close(api.material_volume, geo.material_volume),
+              label + " same volume");
     for (const auto &[id, area] : api.boundary_areas)
       {
-        const auto found = geo.boundary_areas.find(id);
-        const double other = found == geo.boundary_areas.end() ? 0. : found->second;
-        log << label << ": " << Geometry::BoundaryIds::name(id) << " area api " << area
-            << ", geo " << other << '\n';
-        log.check(close(area, other), label + " same " + Geometry::BoundaryIds::name(id) + " area");
+        const auto   found = geo.boundary_areas.find(id);
+        const double other =
+          found == geo.boundary_areas.end() ? 0. : found->second;
+        log << label << ": " << Geometry::BoundaryIds::name(id) << " area api "
+            << area << ", geo " << other << '\n';
+        log.check(close(area, other),
+                  label + " same " + Geometry::BoundaryIds::name(id) + " area");
       }
     log.check(api.boundary_areas.size() == geo.boundary_areas.size(),
               label + " same set of boundary ids");
@@ -85,19 +89,19 @@ main(int argc, char **argv)
   meshfrac_test::Log               log;
 
   Geometry::GeometryParameters notched;
-  notched.tube_length          = 0.3;
-  notched.notch_length         = 0.0508;
-  notched.notch_axial_position = 0.12;
-  notched.cell_size            = 2e-3;
-  notched.far_field_cell_size  = 8e-3;
-  notched.grading_ratio        = 1.2;
-  notched.refined_zone_length  = 0.015;
+  notched.tube_length             = 0.3;
+  notched.notch_length            = 0.0508;
+  notched.notch_axial_position    = 0.12;
+  notched.cell_size               = 2e-3;
+  notched.far_field_cell_size     = 8e-3;
+  notched.grading_ratio           = 1.2;
+  notched.refined_zone_length     = 0.015;
   notched.cells_through_thickness = 3;
-  notched.cells_across_notch   = 2;
+  notched.cells_across_notch      = 2;
   compare(log, "notched", notched);
 
   Geometry::GeometryParameters plain = notched;
-  plain.notch_length = 0;
+  plain.notch_length                 = 0;
   compare(log, "plain", plain);
   return log.status();
 }

@@ -4,17 +4,15 @@
 // errors), and leaves no output directory behind. --print-parameters exits 0
 // and prints a parameter file that reads back to the defaults.
 
-#include <deal.II/base/parameter_handler.h>
-
-#include <meshfrac/core/simulation.h>
+#include "tests.h"
 
 #include <cstdlib>
+#include <deal.II/base/parameter_handler.h>
 #include <filesystem>
 #include <fstream>
+#include <meshfrac/core/simulation.h>
 #include <sstream>
 #include <sys/wait.h>
-
-#include "tests.h"
 
 namespace
 {
@@ -37,10 +35,13 @@ namespace
   Result
   run_meshfrac(const std::string &argument)
   {
-    const std::string command = std::string(MESHFRAC_BINARY_DIR) + "/meshfrac " + argument +
+    const std::string command = std::string(MESHFRAC_BINARY_DIR) +
+                                "/meshfrac " + argument +
                                 " > stdout.txt 2> stderr.txt";
     const int raw = std::system(command.c_str());
-    Result    result{WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, {}, read_file("stdout.txt")};
+    Result    result{WIFEXITED(raw) ? WEXITSTATUS(raw) : -1,
+                  {},
+                  read_file("stdout.txt")};
     std::istringstream lines(read_file("stderr.txt"));
     for (std::string line; std::getline(lines, line);)
       result.stderr_lines.push_back(line);
@@ -48,20 +49,28 @@ namespace
   }
 
   void
-  check_bad_input(meshfrac_test::Log &log, const std::string &name, const std::string &body,
-                  const std::string &expected)
+  check_bad_input(meshfrac_test::Log &log,
+                  const std::string  &name,
+                  const std::string  &body,
+                  const std::string  &expected)
   {
     const std::string file = name + ".prm";
     std::filesystem::remove_all("out_" + name);
-    std::ofstream(file) << "set Output directory = out_" << name << "\n" << body;
-    const Result result = run_meshfrac(file);
-    const std::string line = result.stderr_lines.empty() ? "" : result.stderr_lines[0];
-    log << name << ": exit status " << result.status << ", stderr: " << line << '\n';
+    std::ofstream(file) << "set Output directory = out_" << name << "\n"
+                        << body;
+    const Result      result = run_meshfrac(file);
+    const std::string line =
+      result.stderr_lines.empty() ? "" : result.stderr_lines[0];
+    log << name << ": exit status " << result.status << ", stderr: " << line
+        << '\n';
     log.check(result.status != 0, name + " exits non-zero");
-    log.check(result.stderr_lines.size() == 1 && line.rfind("meshfrac: error: ", 0) == 0,
+    log.check(result.stderr_lines.size() == 1 &&
+                line.rfind("meshfrac: error: ", 0) == 0,
               name + " gives one line 'meshfrac: error: ...'");
-    log.check(line.find(expected) != std::string::npos, name + " names '" + expected + "'");
-    log.check(!std::filesystem::exists("out_" + name), name + " writes no output");
+    log.check(line.find(expected) != std::string::npos,
+              name + " names '" + expected + "'");
+    log.check(!std::filesystem::exists("out_" + name),
+              name + " writes no output");
   }
 } // namespace
 
@@ -72,44 +81,68 @@ main(int argc, char **argv)
   meshfrac_test::Log                       log;
 
   const std::string mesh_only = "subsection Solver\n  set End time = 0\nend\n";
-  check_bad_input(log, "malformed_value",
-                  "subsection Geometry\n  set Wall thickness = abc\nend\n",
-                  "malformed_value.prm:3: The entry value abc for the entry named Wall thickness");
-  check_bad_input(log, "unknown_entry", "subsection Geometry\n  set Notch lenght = 0.01\nend\n",
+  check_bad_input(
+    log,
+    "malformed_value",
+    "subsection Geometry\n  set Wall thickness = abc\nend\n",
+    "malformed_value.prm:3: The entry value abc for the entry named Wall thickness");
+  check_bad_input(log,
+                  "unknown_entry",
+                  "subsection Geometry\n  set Notch lenght = 0.01\nend\n",
                   "unknown_entry.prm:3: No entry with name <Notch lenght>");
-  check_bad_input(log, "unknown_subsection", "subsection Geometri\nend\n",
-                  "unknown_subsection.prm:2: There is no such subsection to be entered: Geometri");
-  check_bad_input(log, "notch_too_deep",
-                  "subsection Geometry\n  set Notch depth = 0.001\nend\n" + mesh_only,
-                  "Geometry/Notch depth = 0.001 must be smaller than Geometry/Wall thickness");
-  check_bad_input(log, "notch_too_long",
-                  "subsection Geometry\n  set Notch length = 1.0\nend\n" + mesh_only,
-                  "Geometry/Notch length = 1 must be shorter than Geometry/Tube length");
-  check_bad_input(log, "notch_outside",
-                  "subsection Geometry\n  set Notch axial position = 0.905\nend\n" + mesh_only,
-                  "Geometry/Notch axial position = 0.905: the notch (length 0.0254) must lie inside the tube");
-  check_bad_input(log, "zero_thickness",
-                  "subsection Geometry\n  set Wall thickness = 0\nend\n" + mesh_only,
+  check_bad_input(
+    log,
+    "unknown_subsection",
+    "subsection Geometri\nend\n",
+    "unknown_subsection.prm:2: There is no such subsection to be entered: Geometri");
+  check_bad_input(
+    log,
+    "notch_too_deep",
+    "subsection Geometry\n  set Notch depth = 0.001\nend\n" + mesh_only,
+    "Geometry/Notch depth = 0.001 must be smaller than Geometry/Wall thickness");
+  check_bad_input(
+    log,
+    "notch_too_long",
+    "subsection Geometry\n  set Notch length = 1.0\nend\n" + mesh_only,
+    "Geometry/Notch length = 1 must be shorter than Geometry/Tube length");
+  check_bad_input(
+    log,
+    "notch_outside",
+    "subsection Geometry\n  set Notch axial position = 0.905\nend\n" +
+      mesh_only,
+    "Geometry/Notch axial position = 0.905: the notch (length 0.0254) must lie inside the tube");
+  check_bad_input(log,
+                  "zero_thickness",
+                  "subsection Geometry\n  set Wall thickness = 0\nend\n" +
+                    mesh_only,
                   "Geometry/Wall thickness = 0 must be positive");
-  check_bad_input(log, "negative_diameter",
-                  "subsection Geometry\n  set Outer diameter = -0.04\nend\n" + mesh_only,
+  check_bad_input(log,
+                  "negative_diameter",
+                  "subsection Geometry\n  set Outer diameter = -0.04\nend\n" +
+                    mesh_only,
                   "Geometry/Outer diameter = -0.04 must be positive");
-  check_bad_input(log, "gauge_outside",
-                  "subsection Output\n  set Gauge points = g1:0.2:0, g2:1.5:90\nend\n" + mesh_only,
-                  "Output/Gauge points: gauge 'g2' at x = 1.5 lies outside the tube");
-  check_bad_input(log, "shell_not_available",
-                  "subsection Solver\n  set Method = Mindlin shell\n  set End time = 0\nend\n",
-                  "Solver/Method = Mindlin shell is not available yet");
+  check_bad_input(
+    log,
+    "gauge_outside",
+    "subsection Output\n  set Gauge points = g1:0.2:0, g2:1.5:90\nend\n" +
+      mesh_only,
+    "Output/Gauge points: gauge 'g2' at x = 1.5 lies outside the tube");
+  check_bad_input(
+    log,
+    "shell_not_available",
+    "subsection Solver\n  set Method = Mindlin shell\n  set End time = 0\nend\n",
+    "Solver/Method = Mindlin shell is not available yet");
 
   // A missing file.
   {
     const Result result = run_meshfrac("no_such_file.prm");
     log << "missing file: exit status " << result.status << ", stderr: "
         << (result.stderr_lines.empty() ? "" : result.stderr_lines[0]) << '\n';
-    log.check(result.status != 0 && result.stderr_lines.size() == 1 &&
-                result.stderr_lines[0] ==
-                  "meshfrac: error: cannot open parameter file 'no_such_file.prm'",
-              "missing file");
+    log.check(
+      result.status != 0 && result.stderr_lines.size() == 1 &&
+        result.stderr_lines[0] ==
+          "meshfrac: error: cannot open parameter file 'no_such_file.prm'",
+      "missing file");
   }
 
   // --print-parameters: exit 0, and the text reads back to the defaults.
@@ -134,10 +167,12 @@ main(int argc, char **argv)
     log << "--print-parameters: exit status " << result.status << '\n';
     log.check(result.status == 0 && result.stderr_lines.empty(),
               "--print-parameters exits 0 without messages");
-    log.check(parsed && a.str() == b.str(), "the printed file reads back to the defaults");
-    log.check(result.stdout_text.find("set Notch axial position") != std::string::npos &&
-                result.stdout_text.find("# Axial position of the notch centre") !=
-                  std::string::npos,
+    log.check(parsed && a.str() == b.str(),
+              "the printed file reads back to the defaults");
+    log.check(result.stdout_text.find("set Notch axial position") !=
+                  std::string::npos &&
+                result.stdout_text.find(
+                  "# Axial position of the notch centre") != std::string::npos,
               "entries are printed with their documentation");
   }
   return log.status();

@@ -11,7 +11,6 @@
 // values).
 
 #include <deal.II/base/mpi.h>
-
 #include <fstream>
 #include <iomanip>
 #include <string>

@@ -19,19 +19,16 @@
 // slot volume (0.5 ... 3% of the volume error bound) is subtracted: it is
 // checked by the notch area, whose faces exist only if the slot was cut.
 
+#include "tests.h"
+
+#include <cmath>
 #include <deal.II/base/mpi.h>
-
 #include <deal.II/distributed/tria.h>
-
 #include <meshfrac/core/mpi_tools.h>
 #include <meshfrac/geometry/background_mesh.h>
 #include <meshfrac/geometry/boundary_ids.h>
 #include <meshfrac/geometry/notched_tube_mesher.h>
 #include <meshfrac/geometry/tube_closed_form.h>
-
-#include <cmath>
-
-#include "tests.h"
 
 using namespace dealii;
 using namespace meshfrac;
@@ -47,62 +44,79 @@ namespace
       if (cell->is_locally_owned())
         for (const auto f : cell->face_indices())
           if (cell->face(f)->at_boundary() &&
-              (cell->face(f)->boundary_id() == Geometry::BoundaryIds::inner_surface ||
-               cell->face(f)->boundary_id() == Geometry::BoundaryIds::outer_surface))
+              (cell->face(f)->boundary_id() ==
+                 Geometry::BoundaryIds::inner_surface ||
+               cell->face(f)->boundary_id() ==
+                 Geometry::BoundaryIds::outer_surface))
             for (unsigned int a = 0; a < 4; ++a)
               for (unsigned int b = 0; b < 4; ++b)
                 {
-                  const Point<3> p = cell->face(f)->vertex(a), q = cell->face(f)->vertex(b);
-                  const double   cosine = (p[1] * q[1] + p[2] * q[2]) /
-                                        (std::hypot(p[1], p[2]) * std::hypot(q[1], q[2]));
+                  const Point<3> p = cell->face(f)->vertex(a),
+                                 q = cell->face(f)->vertex(b);
+                  const double cosine =
+                    (p[1] * q[1] + p[2] * q[2]) /
+                    (std::hypot(p[1], p[2]) * std::hypot(q[1], q[2]));
                   largest = std::max(largest, std::acos(std::min(1.0, cosine)));
                 }
     return Utilities::MPI::max(largest, tria.get_communicator());
   }
 
   void
-  check_geometry(meshfrac_test::Log &log, const std::string &label,
+  check_geometry(meshfrac_test::Log                 &log,
+                 const std::string                  &label,
                  const Geometry::GeometryParameters &geometry)
   {
     const std::string msh = label + ".msh";
-    run_on_root(MPI_COMM_WORLD, [&]() { Geometry::write_notched_tube_mesh(geometry, msh); });
+    run_on_root(MPI_COMM_WORLD,
+                [&]() { Geometry::write_notched_tube_mesh(geometry, msh); });
     parallel::distributed::Triangulation<3> tria(MPI_COMM_WORLD);
     Geometry::read_background_mesh(msh, tria);
     const auto measures = Geometry::measure_mesh(tria);
 
     const double dtheta = largest_chord_angle(tria);
-    log << "geometry " << label << ": " << measures.n_cells << " cells, largest chord angle "
-        << dtheta << " rad\n";
+    log << "geometry " << label << ": " << measures.n_cells
+        << " cells, largest chord angle " << dtheta << " rad\n";
     log.check(measures.n_cells > 0 && measures.n_hexahedra == measures.n_cells,
               "all cells are hexahedra");
 
-    const auto report = [&](const std::string &what, const double computed,
-                            const double exact, const double lower, const double upper) {
+    const auto report = [&](const std::string &what,
+                            const double       computed,
+                            const double       exact,
+                            const double       lower,
+                            const double       upper) {
       const double error = (computed - exact) / exact;
       log << "  " << what << ": mesh " << computed << ", exact " << exact
-          << ", relative error " << error << " (allowed [" << lower << ", " << upper << "])\n";
+          << ", relative error " << error << " (allowed [" << lower << ", "
+          << upper << "])\n";
       log.check(error >= lower && error <= upper, label + " " + what);
     };
-    const double volume_bound = 1.02 * dtheta * dtheta / 6;
+    const double volume_bound    = 1.02 * dtheta * dtheta / 6;
     const double perimeter_bound = 1.02 * dtheta * dtheta / 24;
-    report("material volume", measures.material_volume,
-           Geometry::exact_material_volume(geometry), -volume_bound, 0);
+    report("material volume",
+           measures.material_volume,
+           Geometry::exact_material_volume(geometry),
+           -volume_bound,
+           0);
 
     const auto exact_areas = Geometry::exact_boundary_areas(geometry);
     for (const auto id : Geometry::BoundaryIds::all)
       {
         if (exact_areas.at(id) == 0)
           continue;
-        const bool   curved = id == Geometry::BoundaryIds::inner_surface ||
+        const bool curved = id == Geometry::BoundaryIds::inner_surface ||
                             id == Geometry::BoundaryIds::outer_surface;
-        const bool   end    = id == Geometry::BoundaryIds::ignition_end ||
+        const bool end = id == Geometry::BoundaryIds::ignition_end ||
                          id == Geometry::BoundaryIds::far_end;
-        const double lower  = curved ? -perimeter_bound : end ? -volume_bound : -1e-4;
-        const double upper  = curved || end ? 0 : 1e-4;
-        const auto   found  = measures.boundary_areas.find(id);
+        const double lower = curved ? -perimeter_bound :
+                             end    ? -volume_bound :
+                                      -1e-4;
+        const double upper = curved || end ? 0 : 1e-4;
+        const auto   found = measures.boundary_areas.find(id);
         report(Geometry::BoundaryIds::name(id) + " area",
                found == measures.boundary_areas.end() ? 0. : found->second,
-               exact_areas.at(id), lower, upper);
+               exact_areas.at(id),
+               lower,
+               upper);
       }
     log.check(measures.boundary_areas.count(numbers::invalid_boundary_id) == 0,
               label + " every boundary face has one of the named boundary ids");
@@ -118,34 +132,34 @@ main(int argc, char **argv)
   // A: the experiment's tube cross-section with the 1 inch notch, shortened,
   // uniform mesh.
   Geometry::GeometryParameters a;
-  a.tube_length                   = 0.08;
-  a.notch_axial_position          = 0.04;
-  a.cell_size                     = 2e-3;
-  a.cells_through_thickness       = 2;
-  a.far_field_cell_size           = 0;
+  a.tube_length             = 0.08;
+  a.notch_axial_position    = 0.04;
+  a.cell_size               = 2e-3;
+  a.cells_through_thickness = 2;
+  a.far_field_cell_size     = 0;
   check_geometry(log, "A", a);
 
   // B: thicker wall, deeper and wider 2 inch notch off-centre, three layers,
   // two cells across the slot, axially graded mesh.
   Geometry::GeometryParameters b;
-  b.outer_diameter                = 0.05;
-  b.wall_thickness                = 0.002;
-  b.tube_length                   = 0.2;
-  b.notch_length                  = 0.0508;
-  b.notch_depth                   = 0.0012;
-  b.notch_width                   = 0.0008;
-  b.notch_axial_position          = 0.07;
-  b.cells_through_thickness       = 3;
-  b.cells_across_notch            = 2;
-  b.cell_size                     = 2.5e-3;
-  b.far_field_cell_size           = 1e-2;
-  b.grading_ratio                 = 1.3;
-  b.refined_zone_length           = 0.01;
+  b.outer_diameter          = 0.05;
+  b.wall_thickness          = 0.002;
+  b.tube_length             = 0.2;
+  b.notch_length            = 0.0508;
+  b.notch_depth             = 0.0012;
+  b.notch_width             = 0.0008;
+  b.notch_axial_position    = 0.07;
+  b.cells_through_thickness = 3;
+  b.cells_across_notch      = 2;
+  b.cell_size               = 2.5e-3;
+  b.far_field_cell_size     = 1e-2;
+  b.grading_ratio           = 1.3;
+  b.refined_zone_length     = 0.01;
   check_geometry(log, "B", b);
 
   // C: no notch at all.
   Geometry::GeometryParameters c = a;
-  c.notch_length                  = 0;
+  c.notch_length                 = 0;
   check_geometry(log, "C", c);
 
   return log.status();

@@ -1,10 +1,9 @@
-#include <meshfrac/core/json_summary.h>
-
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iomanip>
 #include <limits>
+#include <meshfrac/core/json_summary.h>
 #include <sstream>
 #include <stdexcept>
 
@@ -102,7 +101,7 @@ namespace meshfrac
 
 
   void
-  JsonSummary::set(const std::string                                    &key,
+  JsonSummary::set(const std::string                                 &key,
                    const std::vector<std::pair<std::string, double>> &values)
   {
     std::string object = "{";

@@ -1,6 +1,5 @@
 #include <meshfrac/core/input_error.h>
 #include <meshfrac/core/mpi_tools.h>
-
 #include <stdexcept>
 #include <string>
 

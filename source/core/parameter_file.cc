@@ -1,8 +1,7 @@
-#include <meshfrac/core/input_error.h>
-#include <meshfrac/core/parameter_file.h>
-
 #include <cctype>
 #include <fstream>
+#include <meshfrac/core/input_error.h>
+#include <meshfrac/core/parameter_file.h>
 #include <regex>
 #include <sstream>
 
@@ -59,7 +58,9 @@ namespace meshfrac
     }
     try
       {
-        prm.parse_input(filename, "", /*skip_undefined=*/false,
+        prm.parse_input(filename,
+                        "",
+                        /*skip_undefined=*/false,
                         /*assert_mandatory_entries_are_found=*/true);
       }
     catch (const dealii::ExceptionBase &e)
@@ -68,9 +69,11 @@ namespace meshfrac
         e.print_info(info);
         // deal.II writes "Line <N> of file <NAME>: ..." (sometimes without the
         // closing '>'); say "NAME:N: ..." as compilers do.
-        static const std::regex location(R"(^Line <([0-9]+)> of file <([^>:]*)>?: *)");
-        throw InputError(
-          std::regex_replace(collapse_whitespace(info.str()), location, "$2:$1: "));
+        static const std::regex location(
+          R"(^Line <([0-9]+)> of file <([^>:]*)>?: *)");
+        throw InputError(std::regex_replace(collapse_whitespace(info.str()),
+                                            location,
+                                            "$2:$1: "));
       }
   }
 } // namespace meshfrac

@@ -6,11 +6,13 @@ namespace meshfrac
   void
   Parameters::declare(dealii::ParameterHandler &prm)
   {
-    prm.declare_entry("Output directory", "output/short_notch",
-                      dealii::Patterns::Anything(),
-                      "Directory for all output of the run (created if needed): "
-                      "summary.json, statistics.csv, gauges.csv, solution.pvd, mesh "
-                      "files and parameters.prm.");
+    prm.declare_entry(
+      "Output directory",
+      "output/short_notch",
+      dealii::Patterns::Anything(),
+      "Directory for all output of the run (created if needed): "
+      "summary.json, statistics.csv, gauges.csv, solution.pvd, mesh "
+      "files and parameters.prm.");
     Geometry::GeometryParameters::declare(prm);
     Solvers::SolverParameters::declare(prm);
     Material::MaterialParameters::declare(prm);
@@ -26,7 +28,8 @@ namespace meshfrac
   Parameters::parse(dealii::ParameterHandler &prm)
   {
     output_directory = prm.get("Output directory");
-    require_input(!output_directory.empty(), "Output directory must not be empty");
+    require_input(!output_directory.empty(),
+                  "Output directory must not be empty");
     geometry.parse(prm);
     solver.parse(prm);
     material.parse(prm);

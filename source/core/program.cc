@@ -1,10 +1,8 @@
 #include <deal.II/base/mpi.h>
-
+#include <iostream>
 #include <meshfrac/core/input_error.h>
 #include <meshfrac/core/parameter_file.h>
 #include <meshfrac/core/program.h>
-
-#include <iostream>
 #include <sstream>
 
 namespace meshfrac
@@ -14,7 +12,8 @@ namespace meshfrac
     std::string
     usage(const ProgramDescription &program)
     {
-      return "usage: " + program.name + " FILE.prm | --print-parameters | --help";
+      return "usage: " + program.name +
+             " FILE.prm | --print-parameters | --help";
     }
   } // namespace
 
@@ -40,9 +39,10 @@ namespace meshfrac
         if (argument == "--print-parameters")
           {
             if (is_root)
-              prm.print_parameters(std::cout,
-                                   dealii::ParameterHandler::PRM |
-                                     dealii::ParameterHandler::KeepDeclarationOrder);
+              prm.print_parameters(
+                std::cout,
+                dealii::ParameterHandler::PRM |
+                  dealii::ParameterHandler::KeepDeclarationOrder);
             return 0;
           }
         if (argument == "--help" || argument == "-h")
@@ -53,7 +53,8 @@ namespace meshfrac
             return 0;
           }
         if (!argument.empty() && argument[0] == '-')
-          throw InputError("unknown option '" + argument + "'; " + usage(program));
+          throw InputError("unknown option '" + argument + "'; " +
+                           usage(program));
 
         parse_parameter_file(prm, argument);
         program.run(prm, argument);
@@ -67,11 +68,13 @@ namespace meshfrac
       {
         std::ostringstream info;
         e.print_info(info);
-        error_message = program.name + ": error: " + collapse_whitespace(info.str());
+        error_message =
+          program.name + ": error: " + collapse_whitespace(info.str());
       }
     catch (const std::exception &e)
       {
-        error_message = program.name + ": error: " + collapse_whitespace(e.what());
+        error_message =
+          program.name + ": error: " + collapse_whitespace(e.what());
       }
     if (is_root)
       std::cerr << error_message << std::endl;
@@ -86,8 +89,9 @@ namespace meshfrac
     try
       {
         dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
-        std::string error_message;
-        return run_program_initialized(std::vector<std::string>(argv + 1, argv + argc),
+        std::string                              error_message;
+        return run_program_initialized(std::vector<std::string>(argv + 1,
+                                                                argv + argc),
                                        program,
                                        error_message);
       }

@@ -1,9 +1,11 @@
 #include <deal.II/base/conditional_ostream.h>
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/timer.h>
-
 #include <deal.II/distributed/tria.h>
-
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
 #include <meshfrac/core/input_error.h>
 #include <meshfrac/core/json_summary.h>
 #include <meshfrac/core/mpi_tools.h>
@@ -15,18 +17,14 @@
 #include <meshfrac/geometry/tube_closed_form.h>
 #include <meshfrac/postprocess/mesh_output.h>
 
-#include <filesystem>
-#include <fstream>
-#include <iomanip>
-#include <iostream>
-
 namespace meshfrac
 {
   Simulation::Simulation(const dealii::ParameterHandler &prm,
                          const Parameters               &parameters)
     : prm(prm)
     , parameters(parameters)
-  {}
+  {
+  }
 
 
 
@@ -39,7 +37,8 @@ namespace meshfrac
 
 
   void
-  Simulation::run_from_parameters(dealii::ParameterHandler &prm, const std::string &)
+  Simulation::run_from_parameters(dealii::ParameterHandler &prm,
+                                  const std::string &)
   {
     Parameters parameters;
     parameters.parse(prm);
@@ -56,10 +55,11 @@ namespace meshfrac
                   "Solver/Method = Mindlin shell is not available yet");
     require_input(solver.analysis != "static",
                   "Solver/Analysis = static is not available yet");
-    require_input(solver.mesh_only(),
-                  describe_entry("Solver/End time", solver.end_time) +
-                    ": time integration (Solver/Analysis = explicit dynamics) is not "
-                    "available yet; set End time = 0 for a mesh-only run");
+    require_input(
+      solver.mesh_only(),
+      describe_entry("Solver/End time", solver.end_time) +
+        ": time integration (Solver/Analysis = explicit dynamics) is not "
+        "available yet; set End time = 0 for a mesh-only run");
   }
 
 
@@ -69,7 +69,8 @@ namespace meshfrac
   {
     using namespace dealii;
     const MPI_Comm     comm = MPI_COMM_WORLD;
-    ConditionalOStream pout(std::cout, Utilities::MPI::this_mpi_process(comm) == 0);
+    ConditionalOStream pout(std::cout,
+                            Utilities::MPI::this_mpi_process(comm) == 0);
     Timer              timer(comm, true);
 
     check_availability();
@@ -90,7 +91,8 @@ namespace meshfrac
       std::filesystem::remove(directory / "summary.json");
       std::ofstream out(directory / "parameters.prm");
       prm.print_parameters(out,
-                           ParameterHandler::PRM | ParameterHandler::KeepDeclarationOrder);
+                           ParameterHandler::PRM |
+                             ParameterHandler::KeepDeclarationOrder);
       if (!out)
         throw InputError("Output directory = " + parameters.output_directory +
                          ": cannot write files there");
@@ -99,20 +101,23 @@ namespace meshfrac
 
     parallel::distributed::Triangulation<3> triangulation(comm);
     Geometry::read_background_mesh(msh_file, triangulation);
-    const Geometry::MeshMeasures measures = Geometry::measure_mesh(triangulation);
+    const Geometry::MeshMeasures measures =
+      Geometry::measure_mesh(triangulation);
     Postprocess::write_background_mesh(triangulation, directory.string());
 
-    const double exact_volume = Geometry::exact_material_volume(parameters.geometry);
+    const double exact_volume =
+      Geometry::exact_material_volume(parameters.geometry);
     std::vector<std::pair<std::string, double>> areas;
     for (const auto &[id, area] : measures.boundary_areas)
       areas.emplace_back(Geometry::BoundaryIds::name(id), area);
 
     pout << "meshfrac: background mesh: " << measures.n_cells << " hexahedra, "
-         << "material volume " << std::setprecision(8) << measures.material_volume
-         << " m^3 (exact " << exact_volume << ", relative difference "
-         << std::setprecision(3) << (measures.material_volume - exact_volume) / exact_volume
-         << ")\n"
-         << "meshfrac: End time = 0: mesh written to " << directory.string() << "/\n";
+         << "material volume " << std::setprecision(8)
+         << measures.material_volume << " m^3 (exact " << exact_volume
+         << ", relative difference " << std::setprecision(3)
+         << (measures.material_volume - exact_volume) / exact_volume << ")\n"
+         << "meshfrac: End time = 0: mesh written to " << directory.string()
+         << "/\n";
 
     JsonSummary summary;
     summary.set("analysis", "mesh only");
@@ -125,6 +130,8 @@ namespace meshfrac
     summary.set("max_cell_diameter", measures.max_cell_diameter);
     summary.set("steps", static_cast<std::int64_t>(0));
     summary.set("wall_time_s", timer.wall_time());
-    run_on_root(comm, [&]() { summary.write((directory / "summary.json").string()); });
+    run_on_root(comm, [&]() {
+      summary.write((directory / "summary.json").string());
+    });
   }
 } // namespace meshfrac

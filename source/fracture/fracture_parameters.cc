@@ -12,11 +12,17 @@ namespace meshfrac
       using namespace dealii::Patterns;
       prm.enter_subsection("Fracture");
       {
-        prm.declare_entry("Enable", "true", Bool(),
-                          "Break bonds between particles where the criterion is met.");
-        prm.declare_entry("Critical stress factor", "3.0", Double(),
-                          "Bonds break where the maximum principal stress reaches this "
-                          "factor times Material/Yield stress (paper: 3).");
+        prm.declare_entry(
+          "Enable",
+          "true",
+          Bool(),
+          "Break bonds between particles where the criterion is met.");
+        prm.declare_entry(
+          "Critical stress factor",
+          "3.0",
+          Double(),
+          "Bonds break where the maximum principal stress reaches this "
+          "factor times Material/Yield stress (paper: 3).");
       }
       prm.leave_subsection();
     }

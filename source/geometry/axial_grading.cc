@@ -1,6 +1,5 @@
-#include <meshfrac/geometry/axial_grading.h>
-
 #include <algorithm>
+#include <meshfrac/geometry/axial_grading.h>
 #include <numeric>
 
 namespace meshfrac
@@ -28,7 +27,8 @@ namespace meshfrac
           cells.push_back(size);
           position += size;
         }
-      const double scale = length / std::accumulate(cells.begin(), cells.end(), 0.);
+      const double scale =
+        length / std::accumulate(cells.begin(), cells.end(), 0.);
       for (double &cell : cells)
         cell *= scale;
       return cells;

@@ -31,49 +31,87 @@ namespace meshfrac
       using dealii::Patterns::Integer;
       prm.enter_subsection("Geometry");
       {
-        prm.declare_entry("Outer diameter", "0.0413", Double(),
-                          "Outer diameter of the tube [m] (Chao and Shepherd: 41.3 mm).");
-        prm.declare_entry("Wall thickness", "0.00089", Double(),
+        prm.declare_entry(
+          "Outer diameter",
+          "0.0413",
+          Double(),
+          "Outer diameter of the tube [m] (Chao and Shepherd: 41.3 mm).");
+        prm.declare_entry("Wall thickness",
+                          "0.00089",
+                          Double(),
                           "Wall thickness of the tube [m] (0.89 mm).");
-        prm.declare_entry("Tube length", "0.914", Double(),
-                          "Length of the tube [m]; the tube runs from x = 0 (the "
-                          "ignition end) to x = Tube length.");
-        prm.declare_entry("Notch length", "0.0254", Double(),
-                          "Axial length of the external surface notch [m]; 0 means "
-                          "no notch (1, 2, 3 inch = 0.0254, 0.0508, 0.0762).");
-        prm.declare_entry("Notch depth", "0.00056", Double(),
-                          "Depth of the notch below the outer surface [m]; must be "
-                          "smaller than the wall thickness.");
-        prm.declare_entry("Notch width", "0.0003", Double(),
-                          "Width of the machined slot [m]: its flanks are the planes "
-                          "z = +-width/2, so the width is exact at every depth.");
-        prm.declare_entry("Notch axial position", "0.457", Double(),
-                          "Axial position of the notch centre [m], measured from the "
-                          "ignition end x = 0. The notch is centred at angle 0.");
+        prm.declare_entry(
+          "Tube length",
+          "0.914",
+          Double(),
+          "Length of the tube [m]; the tube runs from x = 0 (the "
+          "ignition end) to x = Tube length.");
+        prm.declare_entry(
+          "Notch length",
+          "0.0254",
+          Double(),
+          "Axial length of the external surface notch [m]; 0 means "
+          "no notch (1, 2, 3 inch = 0.0254, 0.0508, 0.0762).");
+        prm.declare_entry(
+          "Notch depth",
+          "0.00056",
+          Double(),
+          "Depth of the notch below the outer surface [m]; must be "
+          "smaller than the wall thickness.");
+        prm.declare_entry(
+          "Notch width",
+          "0.0003",
+          Double(),
+          "Width of the machined slot [m]: its flanks are the planes "
+          "z = +-width/2, so the width is exact at every depth.");
+        prm.declare_entry(
+          "Notch axial position",
+          "0.457",
+          Double(),
+          "Axial position of the notch centre [m], measured from the "
+          "ignition end x = 0. The notch is centred at angle 0.");
         prm.enter_subsection("Mesh");
         {
-          prm.declare_entry("Cells through thickness", "2", Integer(1),
-                            "Number of hexahedral layers through the wall. With a notch "
-                            "the layers are split between the ligament below the notch "
-                            "and the notch depth in proportion to their thickness, at "
-                            "least one each.");
-          prm.declare_entry("Cells across notch", "1", Integer(1),
-                            "Number of cells across the width of the slot (the "
-                            "ligament below it is meshed with the same number).");
-          prm.declare_entry("Cell size", "1e-3", Double(),
-                            "Target cell size [m] around the circumference everywhere "
-                            "and axially along the notch and the refined zone.");
-          prm.declare_entry("Far-field cell size", "4e-3", Double(0),
-                            "Axial cell size far from the notch [m]; the axial size "
-                            "grows from Cell size to this value by Grading ratio per "
-                            "cell outside the refined zone. 0 = uniform (Cell size).");
-          prm.declare_entry("Grading ratio", "1.15", Double(1),
-                            "Ratio of the lengths of axially neighbouring cells in the "
-                            "graded zone (>= 1).");
-          prm.declare_entry("Refined zone length", "0.03", Double(0),
-                            "Axial length [m] on each side of the notch (or of the tube "
-                            "centre without a notch) that keeps Cell size before "
-                            "the grading starts.");
+          prm.declare_entry(
+            "Cells through thickness",
+            "2",
+            Integer(1),
+            "Number of hexahedral layers through the wall. With a notch "
+            "the layers are split between the ligament below the notch "
+            "and the notch depth in proportion to their thickness, at "
+            "least one each.");
+          prm.declare_entry(
+            "Cells across notch",
+            "1",
+            Integer(1),
+            "Number of cells across the width of the slot (the "
+            "ligament below it is meshed with the same number).");
+          prm.declare_entry(
+            "Cell size",
+            "1e-3",
+            Double(),
+            "Target cell size [m] around the circumference everywhere "
+            "and axially along the notch and the refined zone.");
+          prm.declare_entry(
+            "Far-field cell size",
+            "4e-3",
+            Double(0),
+            "Axial cell size far from the notch [m]; the axial size "
+            "grows from Cell size to this value by Grading ratio per "
+            "cell outside the refined zone. 0 = uniform (Cell size).");
+          prm.declare_entry(
+            "Grading ratio",
+            "1.15",
+            Double(1),
+            "Ratio of the lengths of axially neighbouring cells in the "
+            "graded zone (>= 1).");
+          prm.declare_entry(
+            "Refined zone length",
+            "0.03",
+            Double(0),
+            "Axial length [m] on each side of the notch (or of the tube "
+            "centre without a notch) that keeps Cell size before "
+            "the grading starts.");
         }
         prm.leave_subsection();
       }
@@ -118,28 +156,32 @@ namespace meshfrac
       require_positive("Wall thickness", wall_thickness);
       require_positive("Tube length", tube_length);
       require_positive("Mesh/Cell size", cell_size);
-      require_input(wall_thickness < outer_radius(),
-                    show("Wall thickness", wall_thickness) +
-                      " must be smaller than half of Geometry/Outer diameter = " +
-                      format_number(outer_diameter));
-      require_input(far_field_cell_size == 0 || far_field_cell_size >= cell_size,
+      require_input(
+        wall_thickness < outer_radius(),
+        show("Wall thickness", wall_thickness) +
+          " must be smaller than half of Geometry/Outer diameter = " +
+          format_number(outer_diameter));
+      require_input(far_field_cell_size == 0 ||
+                      far_field_cell_size >= cell_size,
                     show("Mesh/Far-field cell size", far_field_cell_size) +
                       " must be 0 or at least Geometry/Mesh/Cell size");
       require_input(cell_size < tube_length,
                     show("Mesh/Cell size", cell_size) +
                       " must be smaller than Geometry/Tube length");
       require_input(notch_length >= 0,
-                    show("Notch length", notch_length) + " must not be negative");
+                    show("Notch length", notch_length) +
+                      " must not be negative");
       if (!has_notch())
         return;
       require_input(notch_length < tube_length,
                     show("Notch length", notch_length) +
                       " must be shorter than Geometry/Tube length");
       require_positive("Notch depth", notch_depth);
-      require_input(notch_depth < wall_thickness,
-                    show("Notch depth", notch_depth) +
-                      " must be smaller than Geometry/Wall thickness (the notch "
-                      "would cut through the wall)");
+      require_input(
+        notch_depth < wall_thickness,
+        show("Notch depth", notch_depth) +
+          " must be smaller than Geometry/Wall thickness (the notch "
+          "would cut through the wall)");
       require_positive("Notch width", notch_width);
       require_input(notch_width < notch_bottom_radius(),
                     show("Notch width", notch_width) +

@@ -1,12 +1,10 @@
+#include <algorithm>
+#include <cmath>
+#include <gmsh.h>
+#include <map>
 #include <meshfrac/geometry/axial_grading.h>
 #include <meshfrac/geometry/boundary_ids.h>
 #include <meshfrac/geometry/notched_tube_mesher.h>
-
-#include <gmsh.h>
-
-#include <algorithm>
-#include <cmath>
-#include <map>
 #include <stdexcept>
 #include <vector>
 
@@ -60,8 +58,12 @@ namespace meshfrac
         if (g.has_notch())
           {
             const int notch_cells =
-              std::max(1, static_cast<int>(std::lround(n * g.notch_depth / g.wall_thickness)));
-            layout.radii      = {g.inner_radius(), g.notch_bottom_radius(), g.outer_radius()};
+              std::max(1,
+                       static_cast<int>(
+                         std::lround(n * g.notch_depth / g.wall_thickness)));
+            layout.radii      = {g.inner_radius(),
+                                 g.notch_bottom_radius(),
+                                 g.outer_radius()};
             layout.band_cells = {std::max(1, n - notch_cells), notch_cells};
             layout.slot_sector_width = g.notch_width;
             layout.slot_sector_cells = g.cells_across_notch;
@@ -78,8 +80,10 @@ namespace meshfrac
           }
         const double mean_radius = 0.5 * (g.inner_radius() + g.outer_radius());
         const double half_arc =
-          mean_radius * (M_PI - std::asin(0.5 * layout.slot_sector_width / mean_radius));
-        layout.half_cells = std::max(2, static_cast<int>(std::ceil(half_arc / g.cell_size)));
+          mean_radius *
+          (M_PI - std::asin(0.5 * layout.slot_sector_width / mean_radius));
+        layout.half_cells =
+          std::max(2, static_cast<int>(std::ceil(half_arc / g.cell_size)));
         return layout;
       }
 
@@ -99,19 +103,20 @@ namespace meshfrac
       {
         const double fine   = g.cell_size;
         const double coarse = g.coarse_cell_size();
-        const double a      = g.has_notch() ? g.notch_start() : 0.5 * g.tube_length;
-        const double b      = g.has_notch() ? g.notch_end() : 0.5 * g.tube_length;
+        const double a = g.has_notch() ? g.notch_start() : 0.5 * g.tube_length;
+        const double b = g.has_notch() ? g.notch_end() : 0.5 * g.tube_length;
         std::vector<AxialSegment> segments;
-        const auto before = graded_cell_lengths(a, fine, coarse, g.grading_ratio,
-                                                g.refined_zone_length);
+        const auto                before = graded_cell_lengths(
+          a, fine, coarse, g.grading_ratio, g.refined_zone_length);
         segments.push_back({a, normalised_layer_heights(before, true)});
         if (g.has_notch())
           segments.push_back(
-            {b - a, normalised_layer_heights(graded_cell_lengths(b - a, fine, fine, 1, b - a),
-                                             false)});
+            {b - a,
+             normalised_layer_heights(
+               graded_cell_lengths(b - a, fine, fine, 1, b - a), false)});
         const double rest  = g.tube_length - b;
-        const auto   after = graded_cell_lengths(rest, fine, coarse, g.grading_ratio,
-                                               g.refined_zone_length);
+        const auto   after = graded_cell_lengths(
+          rest, fine, coarse, g.grading_ratio, g.refined_zone_length);
         segments.push_back({rest, normalised_layer_heights(after, false)});
         return segments;
       }
@@ -145,7 +150,8 @@ namespace meshfrac
             a_slot[k] = geo::addCircleArc(p_minus[k], centre, p_plus[k]);
             a_up[k]   = geo::addCircleArc(p_plus[k], centre, p_pi[k]);
             a_lo[k]   = geo::addCircleArc(p_pi[k], centre, p_minus[k]);
-            geo::mesh::setTransfiniteCurve(a_slot[k], layout.slot_sector_cells + 1);
+            geo::mesh::setTransfiniteCurve(a_slot[k],
+                                           layout.slot_sector_cells + 1);
             geo::mesh::setTransfiniteCurve(a_up[k], layout.half_cells + 1);
             geo::mesh::setTransfiniteCurve(a_lo[k], layout.half_cells + 1);
           }
@@ -164,7 +170,8 @@ namespace meshfrac
               {a_lo[k], l_minus, -a_lo[k + 1], -l_pi}};
             for (const auto &loop : loops)
               {
-                const int surface = geo::addPlaneSurface({geo::addCurveLoop(loop)});
+                const int surface =
+                  geo::addPlaneSurface({geo::addCurveLoop(loop)});
                 geo::mesh::setTransfiniteSurface(surface);
                 geo::mesh::setRecombine(2, surface);
                 surfaces.push_back(surface);
@@ -184,7 +191,8 @@ namespace meshfrac
       {
         std::vector<std::size_t> tags;
         std::vector<double>      coordinates, parametric;
-        gmsh::model::mesh::getNodes(tags, coordinates, parametric, 2, surface, true, false);
+        gmsh::model::mesh::getNodes(
+          tags, coordinates, parametric, 2, surface, true, false);
         SurfaceBounds bounds;
         for (std::size_t i = 0; i + 2 < coordinates.size(); i += 3)
           {
@@ -198,7 +206,8 @@ namespace meshfrac
       }
 
       dealii::types::boundary_id
-      classify_boundary_surface(const SurfaceBounds &b, const GeometryParameters &g)
+      classify_boundary_surface(const SurfaceBounds      &b,
+                                const GeometryParameters &g)
       {
         const double tolerance = 1e-9 * g.outer_diameter;
         if (b.x_max < tolerance)
@@ -234,12 +243,19 @@ namespace meshfrac
           for (const int surface : section)
             sources.emplace_back(2, surface);
           const std::vector<int> layers(segments[s].heights.size(), 1);
-          geo::extrude(sources, segments[s].length, 0, 0, extruded, layers,
-                       segments[s].heights, true);
+          geo::extrude(sources,
+                       segments[s].length,
+                       0,
+                       0,
+                       extruded,
+                       layers,
+                       segments[s].heights,
+                       true);
           // gmsh returns, per source surface, the top surface, the volume and
           // the four lateral surfaces.
           if (extruded.size() != 6 * section.size())
-            throw std::runtime_error("gmsh: unexpected result of the extrusion");
+            throw std::runtime_error(
+              "gmsh: unexpected result of the extrusion");
           for (unsigned int i = 0; i < section.size(); ++i)
             {
               section[i] = extruded[6 * i].second;
@@ -247,13 +263,14 @@ namespace meshfrac
             }
           // The notch segment (the middle one) loses its slot block.
           if (geometry.has_notch() && s == 1)
-            slot_volume_to_remove = volumes[volumes.size() - section.size() +
-                                            3 * layout.notch_band];
+            slot_volume_to_remove =
+              volumes[volumes.size() - section.size() + 3 * layout.notch_band];
         }
       if (slot_volume_to_remove > 0)
         {
           geo::remove({{3, slot_volume_to_remove}});
-          volumes.erase(std::find(volumes.begin(), volumes.end(), slot_volume_to_remove));
+          volumes.erase(
+            std::find(volumes.begin(), volumes.end(), slot_volume_to_remove));
         }
       geo::synchronize();
 
@@ -275,12 +292,14 @@ namespace meshfrac
 
       std::map<dealii::types::boundary_id, std::vector<int>> groups;
       for (const int surface : boundary_surfaces)
-        groups[classify_boundary_surface(surface_bounds(surface), geometry)].push_back(
-          surface);
+        groups[classify_boundary_surface(surface_bounds(surface), geometry)]
+          .push_back(surface);
       for (const auto &group : groups)
         {
           gmsh::model::addPhysicalGroup(2, group.second, group.first);
-          gmsh::model::setPhysicalName(2, group.first, BoundaryIds::name(group.first));
+          gmsh::model::setPhysicalName(2,
+                                       group.first,
+                                       BoundaryIds::name(group.first));
         }
       gmsh::model::addPhysicalGroup(3, volumes, tube_material_id);
       gmsh::model::setPhysicalName(3, tube_material_id, "tube");

@@ -1,7 +1,6 @@
+#include <cmath>
 #include <meshfrac/geometry/boundary_ids.h>
 #include <meshfrac/geometry/tube_closed_form.h>
-
-#include <cmath>
 
 namespace meshfrac
 {
@@ -62,9 +61,10 @@ namespace meshfrac
       areas[BoundaryIds::notch]         = 0;
       if (g.has_notch())
         {
-          const double flank_depth =
-            std::sqrt(ro * ro - 0.25 * w * w) - std::sqrt(rb * rb - 0.25 * w * w);
-          areas[BoundaryIds::outer_surface] -= strip_arc_length(ro, w) * g.notch_length;
+          const double flank_depth = std::sqrt(ro * ro - 0.25 * w * w) -
+                                     std::sqrt(rb * rb - 0.25 * w * w);
+          areas[BoundaryIds::outer_surface] -=
+            strip_arc_length(ro, w) * g.notch_length;
           areas[BoundaryIds::notch] =
             (2 * flank_depth + strip_arc_length(rb, w)) * g.notch_length +
             2 * slot_cross_section_area(g);

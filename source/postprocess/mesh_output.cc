@@ -1,9 +1,6 @@
 #include <deal.II/base/data_out_base.h>
-
 #include <deal.II/lac/vector.h>
-
 #include <deal.II/numerics/data_out.h>
-
 #include <meshfrac/postprocess/mesh_output.h>
 
 namespace meshfrac
@@ -28,9 +25,10 @@ namespace meshfrac
                 if (cell->face(f)->at_boundary())
                   {
                     dealii::DataOutBase::Patch<2, 3> patch;
-                    patch.reference_cell  = dealii::ReferenceCells::Quadrilateral;
-                    patch.n_subdivisions  = 1;
-                    patch.patch_index     = patches.size();
+                    patch.reference_cell =
+                      dealii::ReferenceCells::Quadrilateral;
+                    patch.n_subdivisions = 1;
+                    patch.patch_index    = patches.size();
                     patch.data.reinit(1, 4);
                     for (unsigned int v = 0; v < 4; ++v)
                       {
@@ -61,8 +59,9 @@ namespace meshfrac
 
 
     void
-    write_background_mesh(const dealii::parallel::distributed::Triangulation<3> &triangulation,
-                          const std::string &directory)
+    write_background_mesh(
+      const dealii::parallel::distributed::Triangulation<3> &triangulation,
+      const std::string                                     &directory)
     {
       using namespace dealii;
       const MPI_Comm comm = triangulation.get_communicator();
@@ -76,13 +75,17 @@ namespace meshfrac
         }
       DataOut<3> data_out;
       data_out.attach_triangulation(triangulation);
-      data_out.add_data_vector(material_id, "material_id", DataOut<3>::type_cell_data);
-      data_out.add_data_vector(subdomain, "subdomain", DataOut<3>::type_cell_data);
+      data_out.add_data_vector(material_id,
+                               "material_id",
+                               DataOut<3>::type_cell_data);
+      data_out.add_data_vector(subdomain,
+                               "subdomain",
+                               DataOut<3>::type_cell_data);
       data_out.build_patches();
       data_out.write_vtu_in_parallel(directory + "/mesh.vtu", comm);
 
-      BoundaryFaceOutput(triangulation).write_vtu_in_parallel(directory + "/boundary.vtu",
-                                                              comm);
+      BoundaryFaceOutput(triangulation)
+        .write_vtu_in_parallel(directory + "/boundary.vtu", comm);
     }
   } // namespace Postprocess
 } // namespace meshfrac

@@ -1,9 +1,7 @@
 #include <deal.II/base/utilities.h>
-
 #include <meshfrac/core/input_error.h>
 #include <meshfrac/core/parameter_file.h>
 #include <meshfrac/postprocess/output_parameters.h>
-
 #include <set>
 
 namespace meshfrac
@@ -15,25 +13,31 @@ namespace meshfrac
     {
       std::vector<GaugePoint> gauges;
       std::set<std::string>   names;
-      for (const std::string &item : dealii::Utilities::split_string_list(text, ','))
+      for (const std::string &item :
+           dealii::Utilities::split_string_list(text, ','))
         {
           const std::vector<std::string> fields =
             dealii::Utilities::split_string_list(item, ':');
           const std::string where = "Output/Gauge points: item '" + item + "'";
           require_input(fields.size() == 3,
-                        where + " must read name:axial position:angle in degrees");
+                        where +
+                          " must read name:axial position:angle in degrees");
           GaugePoint gauge;
           gauge.name = fields[0];
           require_input(!gauge.name.empty() && names.insert(gauge.name).second,
-                        where + " needs a non-empty name that no other gauge has");
+                        where +
+                          " needs a non-empty name that no other gauge has");
           try
             {
-              gauge.axial_position = dealii::Utilities::string_to_double(fields[1]);
-              gauge.angle_degrees  = dealii::Utilities::string_to_double(fields[2]);
+              gauge.axial_position =
+                dealii::Utilities::string_to_double(fields[1]);
+              gauge.angle_degrees =
+                dealii::Utilities::string_to_double(fields[2]);
             }
           catch (...)
             {
-              throw InputError(where + ": axial position and angle must be numbers");
+              throw InputError(where +
+                               ": axial position and angle must be numbers");
             }
           gauges.push_back(gauge);
         }
@@ -46,10 +50,13 @@ namespace meshfrac
     OutputParameters::declare(dealii::ParameterHandler &prm)
     {
       prm.enter_subsection("Output");
-      prm.declare_entry("Gauge points", "", dealii::Patterns::Anything(),
-                        "Strain gauges, comma-separated, each name:axial position "
-                        "[m]:angle [degrees] (angle 0 is the notch). gauges.csv gets one "
-                        "column of true hoop strain per gauge, at mid-wall.");
+      prm.declare_entry(
+        "Gauge points",
+        "",
+        dealii::Patterns::Anything(),
+        "Strain gauges, comma-separated, each name:axial position "
+        "[m]:angle [degrees] (angle 0 is the notch). gauges.csv gets one "
+        "column of true hoop strain per gauge, at mid-wall.");
       prm.leave_subsection();
     }
 
@@ -69,9 +76,10 @@ namespace meshfrac
     OutputParameters::validate(const double tube_length) const
     {
       for (const GaugePoint &gauge : gauge_points)
-        require_input(gauge.axial_position >= 0 && gauge.axial_position <= tube_length,
-                      "Output/Gauge points: gauge '" + gauge.name + "' at x = " +
-                        format_number(gauge.axial_position) +
+        require_input(gauge.axial_position >= 0 &&
+                        gauge.axial_position <= tube_length,
+                      "Output/Gauge points: gauge '" + gauge.name +
+                        "' at x = " + format_number(gauge.axial_position) +
                         " lies outside the tube [0, Geometry/Tube length = " +
                         format_number(tube_length) + "]");
     }

@@ -10,17 +10,25 @@ namespace meshfrac
       using namespace dealii::Patterns;
       prm.enter_subsection("Solver");
       {
-        prm.declare_entry("Method", "EFG", Selection("EFG|Mindlin shell"),
-                          "Discretisation: element-free Galerkin on the solid tube, or "
-                          "the Reissner-Mindlin shell finite-element reference on its "
-                          "mid-surface.");
-        prm.declare_entry("Analysis", "explicit dynamics",
-                          Selection("explicit dynamics|static"),
-                          "Explicit central-difference dynamics, or a static linear "
-                          "analysis (for verification).");
-        prm.declare_entry("End time", "3e-4", Double(0),
-                          "End of the simulated time [s]. 0 builds the background mesh, "
-                          "writes it and the summary, and stops.");
+        prm.declare_entry(
+          "Method",
+          "EFG",
+          Selection("EFG|Mindlin shell"),
+          "Discretisation: element-free Galerkin on the solid tube, or "
+          "the Reissner-Mindlin shell finite-element reference on its "
+          "mid-surface.");
+        prm.declare_entry(
+          "Analysis",
+          "explicit dynamics",
+          Selection("explicit dynamics|static"),
+          "Explicit central-difference dynamics, or a static linear "
+          "analysis (for verification).");
+        prm.declare_entry(
+          "End time",
+          "3e-4",
+          Double(0),
+          "End of the simulated time [s]. 0 builds the background mesh, "
+          "writes it and the summary, and stops.");
       }
       prm.leave_subsection();
     }
@@ -45,11 +53,13 @@ namespace meshfrac
     BoundaryConditionParameters::declare(dealii::ParameterHandler &prm)
     {
       prm.enter_subsection("Boundary conditions");
-      prm.declare_entry("Axial constraint", "free",
-                        dealii::Patterns::Selection("free|fixed ends"),
-                        "free: both tube ends are traction free; fixed ends: the "
-                        "axial displacement is zero at both ends (the experiment's "
-                        "flanges).");
+      prm.declare_entry(
+        "Axial constraint",
+        "free",
+        dealii::Patterns::Selection("free|fixed ends"),
+        "free: both tube ends are traction free; fixed ends: the "
+        "axial displacement is zero at both ends (the experiment's "
+        "flanges).");
       prm.leave_subsection();
     }
 

@@ -5,15 +5,13 @@
 // on the machine (no timings, no rank count), numbers with 8 significant
 // digits so that numdiff compares them with its tolerances.
 
-#include <deal.II/base/mpi.h>
-
-#include <meshfrac/core/program.h>
-#include <meshfrac/core/simulation.h>
-
 #include <cstdio>
+#include <deal.II/base/mpi.h>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <meshfrac/core/program.h>
+#include <meshfrac/core/simulation.h>
 #include <regex>
 #include <sstream>
 
@@ -22,7 +20,8 @@ namespace
   std::string
   replace_all(std::string text, const std::string &from, const std::string &to)
   {
-    for (std::size_t at = text.find(from); !from.empty() && at != std::string::npos;
+    for (std::size_t at = text.find(from);
+         !from.empty() && at != std::string::npos;
          at = text.find(from, at + to.size()))
       text.replace(at, from.size(), to);
     return text;
@@ -71,8 +70,10 @@ main(int argc, char **argv)
   std::string       error;
   const int         status = meshfrac::run_program_initialized(
     {prm_file},
-    {"meshfrac", "", &meshfrac::Simulation::declare_parameters,
-     &meshfrac::Simulation::run_from_parameters},
+    {"meshfrac",
+             "",
+             &meshfrac::Simulation::declare_parameters,
+             &meshfrac::Simulation::run_from_parameters},
     error);
 
   if (dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) != 0)
@@ -81,7 +82,8 @@ main(int argc, char **argv)
   out << "exit status: " << status << '\n';
   if (!error.empty())
     out << replace_all(error,
-                       std::filesystem::path(prm_file).parent_path().string() + "/",
+                       std::filesystem::path(prm_file).parent_path().string() +
+                         "/",
                        "")
         << '\n';
   if (status != 0)

@@ -18,7 +18,8 @@ namespace meshfrac
   public:
     explicit InputError(const std::string &message)
       : std::runtime_error(message)
-    {}
+    {
+    }
   };
 
   /**

@@ -38,7 +38,7 @@ namespace meshfrac
     set_bool(const std::string &key, bool value);
     /// Set a nested object of named numbers.
     void
-    set(const std::string                                    &key,
+    set(const std::string                                 &key,
         const std::vector<std::pair<std::string, double>> &values);
 
     /// The JSON text.

@@ -2,7 +2,6 @@
 #define meshfrac_core_mpi_tools_h
 
 #include <deal.II/base/mpi.h>
-
 #include <functional>
 
 namespace meshfrac

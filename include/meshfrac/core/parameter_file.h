@@ -2,7 +2,6 @@
 #define meshfrac_core_parameter_file_h
 
 #include <deal.II/base/parameter_handler.h>
-
 #include <string>
 
 namespace meshfrac

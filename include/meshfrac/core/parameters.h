@@ -2,14 +2,12 @@
 #define meshfrac_core_parameters_h
 
 #include <deal.II/base/parameter_handler.h>
-
 #include <meshfrac/fracture/fracture_parameters.h>
 #include <meshfrac/geometry/geometry_parameters.h>
 #include <meshfrac/loading/loading_parameters.h>
 #include <meshfrac/material/material_parameters.h>
 #include <meshfrac/postprocess/output_parameters.h>
 #include <meshfrac/solvers/solver_parameters.h>
-
 #include <string>
 
 namespace meshfrac
@@ -20,11 +18,11 @@ namespace meshfrac
    */
   struct Parameters
   {
-    std::string                          output_directory = "output/short_notch";
-    Geometry::GeometryParameters         geometry;
-    Solvers::SolverParameters            solver;
-    Material::MaterialParameters         material;
-    Loading::LoadingParameters           loading;
+    std::string                  output_directory = "output/short_notch";
+    Geometry::GeometryParameters geometry;
+    Solvers::SolverParameters    solver;
+    Material::MaterialParameters material;
+    Loading::LoadingParameters   loading;
     Solvers::BoundaryConditionParameters boundary_conditions;
     Fracture::FractureParameters         fracture;
     Postprocess::OutputParameters        output;

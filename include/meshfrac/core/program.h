@@ -2,7 +2,6 @@
 #define meshfrac_core_program_h
 
 #include <deal.II/base/parameter_handler.h>
-
 #include <functional>
 #include <string>
 

@@ -2,7 +2,6 @@
 #define meshfrac_core_simulation_h
 
 #include <deal.II/base/parameter_handler.h>
-
 #include <meshfrac/core/parameters.h>
 
 namespace meshfrac
@@ -21,7 +20,8 @@ namespace meshfrac
      * @p prm holds the parsed parameter file (it is written back to
      * parameters.prm); @p parameters the validated values.
      */
-    Simulation(const dealii::ParameterHandler &prm, const Parameters &parameters);
+    Simulation(const dealii::ParameterHandler &prm,
+               const Parameters               &parameters);
 
     /// Run; throws InputError for an option that is not available.
     void
@@ -33,7 +33,8 @@ namespace meshfrac
 
     /// Entry point for run_program(): parse @p prm and run.
     static void
-    run_from_parameters(dealii::ParameterHandler &prm, const std::string &filename);
+    run_from_parameters(dealii::ParameterHandler &prm,
+                        const std::string        &filename);
 
   private:
     /// Throw InputError for every chosen option that is not implemented yet.

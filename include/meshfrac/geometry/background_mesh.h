@@ -2,9 +2,7 @@
 #define meshfrac_geometry_background_mesh_h
 
 #include <deal.II/base/types.h>
-
 #include <deal.II/distributed/tria.h>
-
 #include <map>
 #include <string>
 
@@ -18,8 +16,9 @@ namespace meshfrac
      * cell is not a hexahedron.
      */
     void
-    read_background_mesh(const std::string                         &msh_file,
-                         dealii::parallel::distributed::Triangulation<3> &triangulation);
+    read_background_mesh(
+      const std::string                               &msh_file,
+      dealii::parallel::distributed::Triangulation<3> &triangulation);
 
     /**
      * What the background mesh measures, summed over all ranks.
@@ -44,7 +43,8 @@ namespace meshfrac
      * quadrature on the trilinear (MappingQ1) geometry and sum over the ranks.
      */
     MeshMeasures
-    measure_mesh(const dealii::parallel::distributed::Triangulation<3> &triangulation);
+    measure_mesh(
+      const dealii::parallel::distributed::Triangulation<3> &triangulation);
   } // namespace Geometry
 } // namespace meshfrac
 

@@ -1,9 +1,8 @@
 #ifndef meshfrac_geometry_boundary_ids_h
 #define meshfrac_geometry_boundary_ids_h
 
-#include <deal.II/base/types.h>
-
 #include <array>
+#include <deal.II/base/types.h>
 #include <string>
 
 namespace meshfrac
@@ -37,7 +36,8 @@ namespace meshfrac
       name(dealii::types::boundary_id id);
     } // namespace BoundaryIds
 
-    /// The gmsh physical group tag (and deal.II material id) of the tube's cells.
+    /// The gmsh physical group tag (and deal.II material id) of the tube's
+    /// cells.
     constexpr int tube_material_id = 1;
   } // namespace Geometry
 } // namespace meshfrac

@@ -2,7 +2,6 @@
 #define meshfrac_geometry_notched_tube_mesher_h
 
 #include <meshfrac/geometry/geometry_parameters.h>
-
 #include <string>
 
 namespace meshfrac

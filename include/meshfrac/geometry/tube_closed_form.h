@@ -2,10 +2,8 @@
 #define meshfrac_geometry_tube_closed_form_h
 
 #include <deal.II/base/types.h>
-
-#include <meshfrac/geometry/geometry_parameters.h>
-
 #include <map>
+#include <meshfrac/geometry/geometry_parameters.h>
 
 namespace meshfrac
 {

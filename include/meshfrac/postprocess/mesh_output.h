@@ -2,7 +2,6 @@
 #define meshfrac_postprocess_mesh_output_h
 
 #include <deal.II/distributed/tria.h>
-
 #include <string>
 
 namespace meshfrac
@@ -16,8 +15,9 @@ namespace meshfrac
      * triangulation's communicator; each file is one .vtu written with MPI-IO.
      */
     void
-    write_background_mesh(const dealii::parallel::distributed::Triangulation<3> &triangulation,
-                          const std::string &directory);
+    write_background_mesh(
+      const dealii::parallel::distributed::Triangulation<3> &triangulation,
+      const std::string                                     &directory);
   } // namespace Postprocess
 } // namespace meshfrac
 

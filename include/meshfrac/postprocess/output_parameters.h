@@ -2,7 +2,6 @@
 #define meshfrac_postprocess_output_parameters_h
 
 #include <deal.II/base/parameter_handler.h>
-
 #include <string>
 #include <vector>
 

@@ -2,7 +2,6 @@
 #define meshfrac_solvers_solver_parameters_h
 
 #include <deal.II/base/parameter_handler.h>
-
 #include <string>
 
 namespace meshfrac

@@ -1,0 +1,107 @@
+#include <cmath>
+#include <meshfrac/solvers/central_difference.h>
+#include <sstream>
+#include <stdexcept>
+
+namespace meshfrac
+{
+  namespace Solvers
+  {
+    CentralDifference::CentralDifference(ExplicitSystem &system,
+                                         const Settings &settings)
+      : system(system)
+      , settings(settings)
+    {
+      for (DistributedVector *vector :
+           {&u, &v, &a, &f_int, &f_ext, &f_int_old, &f_ext_old, &du})
+        system.initialize_vector(*vector);
+    }
+
+
+
+    void
+    CentralDifference::compute_acceleration()
+    {
+      const DistributedVector &mass = system.lumped_mass();
+      for (unsigned int i = 0; i < a.locally_owned_size(); ++i)
+        {
+          const double m = mass.local_element(i);
+          a.local_element(i) =
+            m > 0 ? (f_ext.local_element(i) - f_int.local_element(i)) / m : 0.;
+        }
+      system.apply_constraints(a);
+    }
+
+
+
+    void
+    CentralDifference::check_stability() const
+    {
+      const double       norms = u.l2_norm() + v.l2_norm();
+      std::ostringstream message;
+      if (!std::isfinite(norms) || !std::isfinite(energy.kinetic) ||
+          !std::isfinite(energy.internal))
+        message << "the solution is not finite";
+      // The error is meaningful once the external work exceeds round-off of
+      // the other energies; before that the relative measure is noise.
+      else if (energy.external >
+                 1e-12 * (energy.kinetic + std::abs(energy.internal)) &&
+               energy.relative_error() > settings.energy_error_limit)
+        message << "the energy balance error " << energy.relative_error()
+                << " exceeds the limit " << settings.energy_error_limit;
+      else
+        return;
+      message << " at step " << step << ", time " << time << " (kinetic energy "
+              << energy.kinetic << ", internal " << energy.internal
+              << ", external " << energy.external
+              << "): the run is unstable; reduce the Courant factor";
+      throw std::runtime_error(message.str());
+    }
+
+
+
+    void
+    CentralDifference::run(
+      const std::function<void(const StepInfo &)> &observer)
+    {
+      const DistributedVector &mass = system.lumped_mass();
+      system.compute_forces(time, 0, u, v, f_int, f_ext, energy.plastic);
+      compute_acceleration();
+      observer({step, time, 0, energy, u, v});
+
+      while (time < settings.end_time * (1 - 1e-12))
+        {
+          double dt = settings.courant_factor * system.stable_time_step();
+          if (!(dt > 0) || !std::isfinite(dt))
+            throw std::runtime_error(
+              "the stable time step is not positive at step " +
+              std::to_string(step));
+          dt = std::min(dt, settings.end_time - time);
+
+          v.add(0.5 * dt, a);
+          du.equ(dt, v);
+          u += du;
+          f_int_old = f_int;
+          f_ext_old = f_ext;
+          time += dt;
+          ++step;
+          system.compute_forces(time, dt, u, v, f_int, f_ext, energy.plastic);
+          compute_acceleration();
+          v.add(0.5 * dt, a);
+
+          // Trapezoidal works over the increment du.
+          energy.internal += 0.5 * (du * f_int + du * f_int_old);
+          energy.external += 0.5 * (du * f_ext + du * f_ext_old);
+          double kinetic = 0;
+          for (unsigned int i = 0; i < v.locally_owned_size(); ++i)
+            kinetic += 0.5 * mass.local_element(i) * v.local_element(i) *
+                       v.local_element(i);
+          energy.kinetic =
+            dealii::Utilities::MPI::sum(kinetic, v.get_mpi_communicator());
+
+          check_stability();
+          observer({step, time, dt, energy, u, v});
+        }
+    }
+  } // namespace Solvers
+} // namespace meshfrac
