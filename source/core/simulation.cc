@@ -9,6 +9,7 @@
 #include <meshfrac/core/input_error.h>
 #include <meshfrac/core/json_summary.h>
 #include <meshfrac/core/mpi_tools.h>
+#include <meshfrac/core/output_directory.h>
 #include <meshfrac/core/parameter_file.h>
 #include <meshfrac/core/simulation.h>
 #include <meshfrac/geometry/background_mesh.h>
@@ -78,24 +79,7 @@ namespace meshfrac
     const std::filesystem::path directory(parameters.output_directory);
     const std::string           msh_file = (directory / "tube.msh").string();
     run_on_root(comm, [&]() {
-      try
-        {
-          std::filesystem::create_directories(directory);
-        }
-      catch (const std::exception &)
-        {
-          throw InputError("Output directory = " + parameters.output_directory +
-                           ": cannot create the directory");
-        }
-      // A summary from an earlier run must not pass for this run's result.
-      std::filesystem::remove(directory / "summary.json");
-      std::ofstream out(directory / "parameters.prm");
-      prm.print_parameters(out,
-                           ParameterHandler::PRM |
-                             ParameterHandler::KeepDeclarationOrder);
-      if (!out)
-        throw InputError("Output directory = " + parameters.output_directory +
-                         ": cannot write files there");
+      prepare_output_directory(directory, prm);
       Geometry::write_notched_tube_mesh(parameters.geometry, msh_file);
     });
 

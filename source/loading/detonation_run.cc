@@ -10,6 +10,7 @@
 #include <meshfrac/core/input_error.h>
 #include <meshfrac/core/json_summary.h>
 #include <meshfrac/core/mpi_tools.h>
+#include <meshfrac/core/output_directory.h>
 #include <meshfrac/loading/detonation_run.h>
 #include <meshfrac/loading/reactive_euler_solver.h>
 #include <sstream>
@@ -219,27 +220,7 @@ namespace meshfrac
       const std::filesystem::path directory(parameters.output_directory);
 
       run_on_root(MPI_COMM_WORLD, [&]() {
-        try
-          {
-            std::filesystem::create_directories(directory);
-          }
-        catch (const std::exception &)
-          {
-            throw InputError(
-              "Output directory = " + parameters.output_directory +
-              ": cannot create the directory");
-          }
-        std::filesystem::remove(directory / "summary.json");
-        {
-          std::ofstream out(directory / "parameters.prm");
-          prm.print_parameters(
-            out,
-            dealii::ParameterHandler::PRM |
-              dealii::ParameterHandler::KeepDeclarationOrder);
-          require_input(static_cast<bool>(out),
-                        "Output directory = " + parameters.output_directory +
-                          ": cannot write files there");
-        }
+        prepare_output_directory(directory, prm);
 
         const DetonationResult result =
           simulate_detonation(parameters, std::cout);
