@@ -1,0 +1,152 @@
+#include <algorithm>
+#include <cmath>
+#include <gmsh.h>
+#include <meshfrac/geometry/axial_grading.h>
+#include <meshfrac/geometry/tube_layout.h>
+#include <stdexcept>
+
+namespace meshfrac
+{
+  namespace Geometry
+  {
+    GmshSession::GmshSession(const std::string &model_name)
+    {
+      gmsh::initialize();
+      gmsh::option::setNumber("General.Terminal", 0);
+      gmsh::option::setNumber("General.Verbosity", 1);
+      gmsh::model::add(model_name);
+    }
+
+
+
+    GmshSession::~GmshSession()
+    {
+      gmsh::finalize();
+    }
+
+
+
+    CrossSectionLayout
+    cross_section_layout(const GeometryParameters &g)
+    {
+      CrossSectionLayout layout;
+      const int          n = g.cells_through_thickness;
+      if (g.has_notch())
+        {
+          const int notch_cells =
+            std::max(1,
+                     static_cast<int>(
+                       std::lround(n * g.notch_depth / g.wall_thickness)));
+          layout.radii      = {g.inner_radius(),
+                               g.notch_bottom_radius(),
+                               g.outer_radius()};
+          layout.band_cells = {std::max(1, n - notch_cells), notch_cells};
+          layout.slot_sector_width = g.notch_width;
+          layout.slot_sector_cells = g.cells_across_notch;
+          layout.notch_band        = 1;
+        }
+      else
+        {
+          layout.radii             = {g.inner_radius(), g.outer_radius()};
+          layout.band_cells        = {n};
+          layout.slot_sector_cells = 1;
+          layout.slot_sector_width =
+            std::min(g.cell_size, 0.5 * g.outer_radius());
+          layout.notch_band = -1;
+        }
+      const double mean_radius = 0.5 * (g.inner_radius() + g.outer_radius());
+      const double half_arc =
+        mean_radius *
+        (M_PI - std::asin(0.5 * layout.slot_sector_width / mean_radius));
+      layout.half_cells =
+        std::max(2, static_cast<int>(std::ceil(half_arc / g.cell_size)));
+      return layout;
+    }
+
+
+
+    std::vector<AxialSegment>
+    axial_segments(const GeometryParameters &g)
+    {
+      const double fine   = g.cell_size;
+      const double coarse = g.coarse_cell_size();
+      const double a = g.has_notch() ? g.notch_start() : 0.5 * g.tube_length;
+      const double b = g.has_notch() ? g.notch_end() : 0.5 * g.tube_length;
+      std::vector<AxialSegment> segments;
+      const auto                before = graded_cell_lengths(
+        a, fine, coarse, g.grading_ratio, g.refined_zone_length);
+      segments.push_back({a, normalised_layer_heights(before, true)});
+      if (g.has_notch())
+        segments.push_back(
+          {b - a,
+           normalised_layer_heights(
+             graded_cell_lengths(b - a, fine, fine, 1, b - a), false)});
+      const double rest  = g.tube_length - b;
+      const auto   after = graded_cell_lengths(
+        rest, fine, coarse, g.grading_ratio, g.refined_zone_length);
+      segments.push_back({rest, normalised_layer_heights(after, false)});
+      return segments;
+    }
+
+
+
+    TubeCircle
+    add_tube_circle(const int                 centre,
+                    const double              radius,
+                    const CrossSectionLayout &layout)
+    {
+      namespace geo       = gmsh::model::geo;
+      const double half_w = 0.5 * layout.slot_sector_width;
+      const double y      = std::sqrt(radius * radius - half_w * half_w);
+      TubeCircle   circle;
+      circle.plus  = geo::addPoint(0, y, half_w);
+      circle.minus = geo::addPoint(0, y, -half_w);
+      circle.pi    = geo::addPoint(0, -radius, 0);
+      circle.slot  = geo::addCircleArc(circle.minus, centre, circle.plus);
+      circle.upper = geo::addCircleArc(circle.plus, centre, circle.pi);
+      circle.lower = geo::addCircleArc(circle.pi, centre, circle.minus);
+      geo::mesh::setTransfiniteCurve(circle.slot, layout.slot_sector_cells + 1);
+      geo::mesh::setTransfiniteCurve(circle.upper, layout.half_cells + 1);
+      geo::mesh::setTransfiniteCurve(circle.lower, layout.half_cells + 1);
+      return circle;
+    }
+
+
+
+    std::vector<std::vector<int>>
+    extrude_through_segments(const int                        dim,
+                             std::vector<int>                &section,
+                             const std::vector<AxialSegment> &segments)
+    {
+      // gmsh returns, per source entity, the top, the extruded entity and
+      // the laterals (one per boundary entity of the source).
+      const unsigned int            stride = dim == 2 ? 6 : 4;
+      std::vector<std::vector<int>> bodies;
+      for (const AxialSegment &segment : segments)
+        {
+          gmsh::vectorpair sources, extruded;
+          for (const int entity : section)
+            sources.emplace_back(dim, entity);
+          const std::vector<int> layers(segment.heights.size(), 1);
+          gmsh::model::geo::extrude(sources,
+                                    segment.length,
+                                    0,
+                                    0,
+                                    extruded,
+                                    layers,
+                                    segment.heights,
+                                    true);
+          if (extruded.size() != stride * section.size())
+            throw std::runtime_error(
+              "gmsh: unexpected result of the extrusion");
+          bodies.emplace_back();
+          for (unsigned int i = 0; i < section.size(); ++i)
+            {
+              section[i] = extruded[stride * i].second;
+              bodies.back().push_back(extruded[stride * i + 1].second);
+            }
+        }
+      return bodies;
+    }
+  } // namespace Geometry
+} // namespace meshfrac
