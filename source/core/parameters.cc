@@ -20,6 +20,8 @@ namespace meshfrac
     Solvers::BoundaryConditionParameters::declare(prm);
     Fracture::FractureParameters::declare(prm);
     Postprocess::OutputParameters::declare(prm);
+    EFG::EFGParameters::declare(prm);
+    Solvers::ExplicitDynamicsParameters::declare(prm);
   }
 
 
@@ -38,5 +40,7 @@ namespace meshfrac
     fracture.parse(prm);
     output.parse(prm);
     output.validate(geometry.tube_length);
+    efg.parse(prm);
+    explicit_dynamics.parse(prm);
   }
 } // namespace meshfrac

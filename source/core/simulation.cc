@@ -17,6 +17,7 @@
 #include <meshfrac/geometry/notched_tube_mesher.h>
 #include <meshfrac/geometry/tube_closed_form.h>
 #include <meshfrac/postprocess/mesh_output.h>
+#include <meshfrac/solvers/efg_explicit_solver.h>
 
 namespace meshfrac
 {
@@ -56,11 +57,6 @@ namespace meshfrac
                   "Solver/Method = Mindlin shell is not available yet");
     require_input(solver.analysis != "static",
                   "Solver/Analysis = static is not available yet");
-    require_input(
-      solver.mesh_only(),
-      describe_entry("Solver/End time", solver.end_time) +
-        ": time integration (Solver/Analysis = explicit dynamics) is not "
-        "available yet; set End time = 0 for a mesh-only run");
   }
 
 
@@ -99,8 +95,23 @@ namespace meshfrac
          << "material volume " << std::setprecision(8)
          << measures.material_volume << " m^3 (exact " << exact_volume
          << ", relative difference " << std::setprecision(3)
-         << (measures.material_volume - exact_volume) / exact_volume << ")\n"
-         << "meshfrac: End time = 0: mesh written to " << directory.string()
+         << (measures.material_volume - exact_volume) / exact_volume << ")\n";
+
+    if (!parameters.solver.mesh_only())
+      {
+        // Method = EFG, Analysis = explicit dynamics (check_availability).
+        JsonSummary summary;
+        Solvers::run_efg_explicit_dynamics(
+          parameters, triangulation, directory.string(), summary, std::cout);
+        summary.set("exact_material_volume", exact_volume);
+        summary.set("total_wall_time_s", timer.wall_time());
+        run_on_root(comm, [&]() {
+          summary.write((directory / "summary.json").string());
+        });
+        return;
+      }
+
+    pout << "meshfrac: End time = 0: mesh written to " << directory.string()
          << "/\n";
 
     JsonSummary summary;

@@ -2,11 +2,13 @@
 #define meshfrac_core_parameters_h
 
 #include <deal.II/base/parameter_handler.h>
+#include <meshfrac/efg/efg_parameters.h>
 #include <meshfrac/fracture/fracture_parameters.h>
 #include <meshfrac/geometry/geometry_parameters.h>
 #include <meshfrac/loading/loading_parameters.h>
 #include <meshfrac/material/material_parameters.h>
 #include <meshfrac/postprocess/output_parameters.h>
+#include <meshfrac/solvers/efg_explicit_parameters.h>
 #include <meshfrac/solvers/solver_parameters.h>
 #include <string>
 
@@ -26,6 +28,8 @@ namespace meshfrac
     Solvers::BoundaryConditionParameters boundary_conditions;
     Fracture::FractureParameters         fracture;
     Postprocess::OutputParameters        output;
+    EFG::EFGParameters                   efg;
+    Solvers::ExplicitDynamicsParameters  explicit_dynamics;
 
     /// Declare every entry of meshfrac's parameter file in @p prm.
     static void

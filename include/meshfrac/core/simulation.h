@@ -9,8 +9,8 @@ namespace meshfrac
   /**
    * One meshfrac run, following the data flow of doc/architecture: the
    * parameters build the notched tube with gmsh, deal.II reads it as the
-   * background mesh, the solver (not yet available) advances it, and the
-   * output directory receives the mesh, the summary and the parameters as
+   * background mesh, the explicit EFG solver (End time > 0) advances it, and
+   * the output directory receives the mesh, the summary and the parameters as
    * used. Collective over MPI_COMM_WORLD.
    */
   class Simulation

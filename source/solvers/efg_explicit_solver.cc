@@ -1,0 +1,392 @@
+#include <cmath>
+#include <deal.II/base/mpi.h>
+#include <deal.II/base/timer.h>
+#include <iomanip>
+#include <limits>
+#include <meshfrac/efg/visibility.h>
+#include <meshfrac/postprocess/csv_writer.h>
+#include <meshfrac/postprocess/particle_output.h>
+#include <meshfrac/postprocess/progress_reporter.h>
+#include <meshfrac/solvers/central_difference.h>
+#include <meshfrac/solvers/efg_explicit_solver.h>
+#include <meshfrac/solvers/efg_explicit_system.h>
+#include <sstream>
+#include <stdexcept>
+
+namespace meshfrac
+{
+  namespace Solvers
+  {
+    using namespace dealii;
+
+    namespace
+    {
+      /**
+       * The strain gauges: the mid-wall points, the rank owning the cell of
+       * each (the lowest rank whose locally owned cell contains it) and, on
+       * that rank, a shape table with one group per owned gauge.
+       */
+      class Gauges
+      {
+      public:
+        Gauges(const Parameters                              &parameters,
+               const parallel::distributed::Triangulation<3> &tria,
+               const EFGExplicitSystem                       &system,
+               const EFG::Visibility<3>                      *visibility)
+          : system(system)
+          , comm(tria.get_communicator())
+        {
+          const auto  &geometry = parameters.geometry;
+          const double radius =
+            0.5 * (geometry.inner_radius() + geometry.outer_radius());
+          const unsigned int    rank = Utilities::MPI::this_mpi_process(comm);
+          std::vector<Point<3>> owned_points;
+          for (const auto &gauge : parameters.output.gauge_points)
+            {
+              const double   theta = gauge.angle_degrees * M_PI / 180;
+              const Point<3> p(gauge.axial_position,
+                               radius * std::cos(theta),
+                               radius * std::sin(theta));
+              hoop_directions.emplace_back();
+              hoop_directions.back()[1] = -std::sin(theta);
+              hoop_directions.back()[2] = std::cos(theta);
+              bool found                = false;
+              for (const auto &cell : tria.active_cell_iterators())
+                if (cell->is_locally_owned() && cell->point_inside(p))
+                  {
+                    found = true;
+                    break;
+                  }
+              const unsigned int owner = Utilities::MPI::min(
+                found ? rank : numbers::invalid_unsigned_int, comm);
+              if (owner == numbers::invalid_unsigned_int)
+                throw std::runtime_error("Output/Gauge points: gauge '" +
+                                         gauge.name +
+                                         "' lies in no cell of the mesh");
+              group.push_back(numbers::invalid_unsigned_int);
+              if (owner == rank)
+                {
+                  group.back() = owned_points.size();
+                  owned_points.push_back(p);
+                }
+            }
+          table.reinit_points(owned_points);
+          table.compute(system.neighbour_search(),
+                        visibility,
+                        parameters.efg.conditioning_threshold);
+        }
+
+        /// The hoop strains of all gauges (same on all ranks). Collective.
+        std::vector<double>
+        hoop_strains(const DistributedVector &ghosted_displacement) const
+        {
+          std::vector<double> strain(group.size(), 0.);
+          for (unsigned int k = 0; k < group.size(); ++k)
+            if (group[k] != numbers::invalid_unsigned_int)
+              {
+                Tensor<1, 3> u;
+                Tensor<2, 3> grad;
+                system.evaluate(
+                  table, group[k], ghosted_displacement, u, &grad);
+                const Tensor<2, 3> F = unit_symmetric_tensor<3>() + grad;
+                strain[k] = std::log((F * hoop_directions[k]).norm());
+              }
+          std::vector<double> total(strain.size());
+          MPI_Allreduce(strain.data(),
+                        total.data(),
+                        strain.size(),
+                        MPI_DOUBLE,
+                        MPI_SUM,
+                        comm);
+          return total;
+        }
+
+      private:
+        const EFGExplicitSystem  &system;
+        const MPI_Comm            comm;
+        std::vector<unsigned int> group;
+        std::vector<Tensor<1, 3>> hoop_directions;
+        EFG::ShapeTable<3>        table;
+      };
+
+
+
+      /// The particle point clouds of solution.pvd.
+      class SolutionOutput
+      {
+      public:
+        SolutionOutput(const EFGExplicitSystem  &system,
+                       const EFG::Visibility<3> *visibility,
+                       const double              threshold,
+                       const std::string        &directory)
+          : system(system)
+          , writer(directory, "solution", system.particles().get_communicator())
+        {
+          const auto &particles = system.particles();
+          for (unsigned int i = 0; i < particles.n_locally_owned(); ++i)
+            positions.push_back(particles.position(i));
+          table.reinit_points(positions);
+          table.compute(system.neighbour_search(), visibility, threshold);
+          system.initialize_vector(ghosted_velocity);
+        }
+
+        void
+        write(const double time, const DistributedVector &velocity)
+        {
+          ghosted_velocity.copy_locally_owned_data_from(velocity);
+          ghosted_velocity.update_ghost_values();
+          const unsigned int        n = positions.size();
+          std::vector<Tensor<1, 3>> u(n), v(n);
+          for (unsigned int i = 0; i < n; ++i)
+            {
+              system.evaluate(
+                table, i, system.ghosted_displacement(), u[i], nullptr);
+              system.evaluate(table, i, ghosted_velocity, v[i], nullptr);
+            }
+          const auto                       fields = system.particle_fields();
+          std::vector<std::vector<double>> scalars(5, std::vector<double>(n));
+          for (unsigned int i = 0; i < n; ++i)
+            for (unsigned int k = 0; k < 4; ++k)
+              scalars[k][i] = fields[i][k];
+          writer.write(time,
+                       positions,
+                       {{"displacement", u}, {"velocity", v}},
+                       {{"effective_stress", scalars[0]},
+                        {"max_principal_stress", scalars[1]},
+                        {"equivalent_plastic_strain", scalars[2]},
+                        {"temperature", scalars[3]},
+                        {"damage", scalars[4]}});
+        }
+
+      private:
+        const EFGExplicitSystem    &system;
+        Postprocess::ParticleOutput writer;
+        std::vector<Point<3>>       positions;
+        EFG::ShapeTable<3>          table;
+        DistributedVector           ghosted_velocity;
+      };
+    } // namespace
+
+
+
+    void
+    run_efg_explicit_dynamics(
+      const Parameters                              &parameters,
+      const parallel::distributed::Triangulation<3> &triangulation,
+      const std::string                             &directory,
+      JsonSummary                                   &summary,
+      std::ostream                                  &out)
+    {
+      const MPI_Comm comm     = triangulation.get_communicator();
+      const bool     root     = Utilities::MPI::this_mpi_process(comm) == 0;
+      const auto    &geometry = parameters.geometry;
+      const double   end_time = parameters.solver.end_time;
+      const auto    &dynamics = parameters.explicit_dynamics;
+
+      // The notch slot (centred at angle 0, +y) is a void for visibility.
+      EFG::Visibility<3> obstacles;
+      if (geometry.has_notch())
+        obstacles.add_void(
+          BoundingBox<3>(std::make_pair(Point<3>(geometry.notch_start(),
+                                                 geometry.notch_bottom_radius(),
+                                                 -0.5 * geometry.notch_width),
+                                        Point<3>(geometry.notch_end(),
+                                                 geometry.outer_radius() +
+                                                   geometry.wall_thickness,
+                                                 0.5 * geometry.notch_width))),
+          1e-3 * geometry.notch_width);
+      const EFG::Visibility<3> *visibility =
+        parameters.efg.visibility ? &obstacles : nullptr;
+
+      EFGExplicitSystem system(
+        triangulation,
+        parameters.efg,
+        visibility,
+        Material::create_material_model(parameters.material),
+        Loading::create_pressure_history(parameters.loading,
+                                         geometry.tube_length,
+                                         end_time),
+        parameters.boundary_conditions.axial_constraint == "fixed ends",
+        geometry.tube_length);
+      const auto   n_particles = system.particles().n_global();
+      const auto   n_points    = system.n_quadrature_points();
+      const double volume      = system.material_volume();
+      const double stable      = system.stable_time_step();
+      const auto   n_fixed     = system.n_constrained_particles();
+      if (root)
+        out << "meshfrac: EFG: " << n_particles << " particles, " << n_points
+            << " quadrature points (" << std::setprecision(3)
+            << double(n_points) / n_particles << " per particle, "
+            << system.bytes_per_point() << " bytes of shape data each), "
+            << n_fixed << " axially constrained particles, stable step "
+            << stable << " s\n";
+
+      Gauges         gauges(parameters, triangulation, system, visibility);
+      SolutionOutput solution(system,
+                              visibility,
+                              parameters.efg.conditioning_threshold,
+                              directory);
+      Postprocess::CsvWriter   statistics(directory + "/statistics.csv",
+                                        {"time",
+                                           "step",
+                                           "dt",
+                                           "kinetic_energy",
+                                           "internal_energy",
+                                           "plastic_work",
+                                           "external_work",
+                                           "broken_bonds",
+                                           "fragments",
+                                           "energy_error"},
+                                        comm);
+      std::vector<std::string> gauge_columns = {"time"};
+      for (const auto &gauge : parameters.output.gauge_points)
+        gauge_columns.push_back(gauge.name);
+      Postprocess::CsvWriter        gauge_file(directory + "/gauges.csv",
+                                        gauge_columns,
+                                        comm);
+      Postprocess::ProgressReporter progress(out,
+                                             root,
+                                             end_time,
+                                             dynamics.progress_interval);
+
+      CentralDifference::Settings settings;
+      settings.end_time       = end_time;
+      settings.courant_factor = dynamics.courant_factor;
+      // The guard on the energy balance is applied here, relative to the
+      // peak energy of the run (see energy_error below): the integrator's
+      // measure, relative to the current energies, is meaningless whenever
+      // they all pass near zero (each period of a breathing tube). The
+      // integrator still stops a run that is not finite.
+      settings.energy_error_limit = std::numeric_limits<double>::infinity();
+      CentralDifference integrator(system, settings);
+
+      double                   next_statistics = 0, next_output = 0;
+      double                   last_output_time = -1, last_row_time = -1;
+      const DistributedVector *velocity  = nullptr;
+      const EnergyBalance     *energy    = nullptr;
+      unsigned int             last_step = 0;
+      double                   last_time = 0, last_dt = 0;
+
+      // |kinetic + internal - external| / the largest energy so far; the
+      // first steps are not checked (the start-up error of the trapezoidal
+      // works is O(1) relative to the energy of a few steps).
+      double     peak_energy  = 0;
+      const auto energy_error = [&]() {
+        return peak_energy > 0 ? std::abs(energy->kinetic + energy->internal -
+                                          energy->external) /
+                                   peak_energy :
+                                 0.;
+      };
+      const unsigned int unchecked_steps = 20;
+
+      const auto write_row =
+        [&](const double time, const unsigned int step, const double dt) {
+          statistics.add_row({time,
+                              double(step),
+                              dt,
+                              energy->kinetic,
+                              energy->internal,
+                              energy->plastic,
+                              energy->external,
+                              0.,
+                              0.,
+                              energy_error()});
+          std::vector<double> row = {time};
+          for (const double e :
+               gauges.hoop_strains(system.ghosted_displacement()))
+            row.push_back(e);
+          gauge_file.add_row(row);
+          last_row_time = time;
+        };
+
+      Timer loop_timer(comm, true);
+      try
+        {
+          integrator.run([&](const CentralDifference::StepInfo &info) {
+            velocity    = &info.velocity;
+            energy      = &info.energy;
+            last_step   = info.step;
+            last_time   = info.time;
+            last_dt     = info.time_step;
+            peak_energy = std::max({peak_energy,
+                                    info.energy.kinetic,
+                                    std::abs(info.energy.internal),
+                                    std::abs(info.energy.external)});
+            if (info.step >= unchecked_steps &&
+                energy_error() > dynamics.energy_error_limit)
+              {
+                std::ostringstream message;
+                message << "the energy balance error " << energy_error()
+                        << " (relative to the peak energy " << peak_energy
+                        << " J) exceeds Explicit dynamics/Energy error limit = "
+                        << dynamics.energy_error_limit << " at step "
+                        << info.step << ", time " << info.time
+                        << " (kinetic energy " << info.energy.kinetic
+                        << ", internal " << info.energy.internal
+                        << ", external " << info.energy.external
+                        << "): the run is unstable; reduce the Courant factor";
+                throw std::runtime_error(message.str());
+              }
+            const bool   last  = info.time >= end_time * (1 - 1e-12);
+            const double slack = 1e-9 * end_time;
+            if (info.time >= next_statistics - slack || last)
+              {
+                write_row(info.time, info.step, info.time_step);
+                next_statistics = info.time + dynamics.statistics_interval;
+              }
+            if (info.step == 0 || last ||
+                (dynamics.output_interval > 0 &&
+                 info.time >= next_output - slack))
+              {
+                solution.write(info.time, info.velocity);
+                last_output_time = info.time;
+                next_output      = info.time + dynamics.output_interval;
+              }
+            progress.report(
+              info.step, info.time, info.time_step, energy_error(), last);
+          });
+        }
+      catch (const std::exception &)
+        {
+          // The instability guard: a final row and output of the state at
+          // which the run stopped, then the diagnostic.
+          if (energy != nullptr)
+            {
+              if (last_row_time != last_time)
+                write_row(last_time, last_step, last_dt);
+              if (last_output_time != last_time)
+                solution.write(last_time, *velocity);
+            }
+          throw;
+        }
+      loop_timer.stop();
+
+      const double wall  = loop_timer.wall_time();
+      const auto   steps = integrator.n_steps();
+      summary.set("analysis", "explicit dynamics");
+      summary.set("n_mpi_ranks", Utilities::MPI::n_mpi_processes(comm));
+      summary.set("n_particles", static_cast<std::int64_t>(n_particles));
+      summary.set("n_quadrature_points", static_cast<std::int64_t>(n_points));
+      summary.set("n_cells",
+                  static_cast<std::int64_t>(
+                    triangulation.n_global_active_cells()));
+      summary.set("material_volume", volume);
+      summary.set("steps", static_cast<std::int64_t>(steps));
+      summary.set("end_time", last_time);
+      summary.set("kinetic_energy", energy->kinetic);
+      summary.set("internal_energy", energy->internal);
+      summary.set("plastic_work", energy->plastic);
+      summary.set("external_work", energy->external);
+      summary.set("energy_error", energy_error());
+      summary.set("broken_bonds", static_cast<std::int64_t>(0));
+      summary.set("fragments", static_cast<std::int64_t>(0));
+      summary.set("wall_time_s", wall);
+      summary.set("particle_steps_per_second",
+                  wall > 0 ? double(n_particles) * steps / wall : 0.);
+      if (root)
+        out << "meshfrac: " << steps << " steps in " << std::setprecision(4)
+            << wall << " s: " << double(n_particles) * steps / wall
+            << " particle-steps/s, energy error " << energy_error() << '\n';
+    }
+  } // namespace Solvers
+} // namespace meshfrac

@@ -1,0 +1,398 @@
+#include <algorithm>
+#include <deal.II/base/mpi.h>
+#include <deal.II/base/symmetric_tensor.h>
+#include <deal.II/lac/vector_operation.h>
+#include <meshfrac/geometry/boundary_ids.h>
+#include <meshfrac/solvers/efg_explicit_system.h>
+
+namespace meshfrac
+{
+  namespace Solvers
+  {
+    using namespace dealii;
+
+    namespace
+    {
+      /// Call @p f(local particle, N, Grad N, point index) for the entries of
+      /// group @p g of @p table.
+      template <typename Function>
+      inline void
+      for_each_entry(const EFG::ShapeTable<3> &table,
+                     const unsigned int        g,
+                     const Function           &f)
+      {
+        const unsigned int *particles =
+          table.group_particles.data() + table.group_particle_start[g];
+        for (unsigned int q = table.group_point_start[g];
+             q < table.group_point_start[g + 1];
+             ++q)
+          for (unsigned int e = table.entry_start[q];
+               e < table.entry_start[q + 1];
+               ++e)
+            f(particles[table.entry_local[e]],
+              table.values[e],
+              table.gradients[e],
+              q);
+      }
+    } // namespace
+
+
+
+    EFGExplicitSystem::EFGExplicitSystem(
+      const parallel::distributed::Triangulation<3> &tria,
+      const EFG::EFGParameters                      &parameters,
+      const EFG::Visibility<3>                      *visibility,
+      std::unique_ptr<Material::MaterialModel>       material_model,
+      std::unique_ptr<Loading::PressureHistory>      pressure_history,
+      const bool                                     fixed_ends,
+      const double                                   tube_length)
+      : tria(tria)
+      , material(std::move(material_model))
+      , pressure(std::move(pressure_history))
+    {
+      const MPI_Comm comm = tria.get_communicator();
+      particle_set.build(tria, parameters);
+      search = std::make_unique<EFG::NeighbourSearch<3>>(
+        particle_set, parameters.fallback_support_factor);
+      cells.reinit_cells(tria, parameters.quadrature_order);
+      cells.compute(*search, visibility, parameters.conditioning_threshold);
+      faces.reinit_boundary_faces(tria, parameters.quadrature_order);
+      faces.compute(*search, visibility, parameters.conditioning_threshold);
+
+      for (const auto &cell : tria.active_cell_iterators())
+        if (cell->is_locally_owned())
+          for (const unsigned int f : cell->face_indices())
+            if (cell->face(f)->at_boundary() &&
+                cell->face(f)->boundary_id() ==
+                  Geometry::BoundaryIds::inner_surface)
+              {
+                const unsigned int g = faces.group(
+                  GeometryInfo<3>::faces_per_cell * cell->active_cell_index() +
+                  f);
+                if (g != numbers::invalid_unsigned_int)
+                  pressure_groups.push_back(g);
+              }
+      for (const unsigned int g : pressure_groups)
+        for (unsigned int q = faces.group_point_start[g];
+             q < faces.group_point_start[g + 1];
+             ++q)
+          face_x.push_back(faces.points[q][0]);
+      face_p.resize(face_x.size());
+      F_face.resize(face_x.size());
+
+      partitioner = std::make_shared<Utilities::MPI::Partitioner>(
+        particle_set.locally_owned_dofs(),
+        particle_set.locally_relevant_dofs(),
+        comm);
+      vector_index.resize(particle_set.n_local());
+      for (unsigned int i = 0; i < particle_set.n_local(); ++i)
+        vector_index[i] = partitioner->global_to_local(particle_set.dof(i, 0));
+
+      // Row-sum lumped mass; a non-positive row sum (possible in principle
+      // for MLS functions) falls back to rho0 V_I.
+      initialize_vector(mass);
+      const double rho = material->density();
+      for (unsigned int g = 0; g < cells.n_groups(); ++g)
+        for_each_entry(cells,
+                       g,
+                       [&](const unsigned int i,
+                           const double       N,
+                           const Tensor<1, 3> &,
+                           const unsigned int q) {
+                         for (unsigned int c = 0; c < 3; ++c)
+                           mass.local_element(vector_index[i] + c) +=
+                             rho * N * cells.JxW[q];
+                       });
+      mass.compress(VectorOperation::add);
+      for (unsigned int i = 0; i < particle_set.n_locally_owned(); ++i)
+        if (!(mass.local_element(vector_index[i]) > 0))
+          for (unsigned int c = 0; c < 3; ++c)
+            mass.local_element(vector_index[i] + c) =
+              rho * particle_set.volume(i);
+
+      if (fixed_ends)
+        for (unsigned int i = 0; i < particle_set.n_locally_owned(); ++i)
+          {
+            const double x = particle_set.position(i)[0];
+            const double r = particle_set.support_radius(i);
+            if (x < r || tube_length - x < r)
+              constrained.push_back(i);
+          }
+
+      min_spacing = std::numeric_limits<double>::max();
+      for (const auto &cell : tria.active_cell_iterators())
+        if (cell->is_locally_owned())
+          min_spacing = std::min(min_spacing, cell->minimum_vertex_distance());
+      min_spacing = Utilities::MPI::min(min_spacing, comm);
+
+      const unsigned int n_points = cells.n_points();
+      F_old.assign(n_points, unit_symmetric_tensor<3>());
+      F_new = F_old;
+      P.resize(n_points);
+      states.assign(n_points, material->initial_state());
+      plastic_increment.resize(n_points);
+    }
+
+
+
+    void
+    EFGExplicitSystem::initialize_vector(DistributedVector &vector) const
+    {
+      vector.reinit(partitioner);
+    }
+
+
+
+    void
+    EFGExplicitSystem::deformation_gradients(
+      const EFG::ShapeTable<3>  &table,
+      const DistributedVector   &u,
+      std::vector<Tensor<2, 3>> &result) const
+    {
+      // All groups of the cell table, or the pressure groups of the face
+      // table (result then in the order of pressure_groups).
+      const bool         all = (&table == &cells);
+      const unsigned int n_groups =
+        all ? table.n_groups() : pressure_groups.size();
+      unsigned int out = 0;
+      for (unsigned int k = 0; k < n_groups; ++k)
+        {
+          const unsigned int  g     = all ? k : pressure_groups[k];
+          const unsigned int  first = table.group_particle_start[g];
+          const unsigned int  n     = table.group_particle_start[g + 1] - first;
+          const unsigned int *particles = table.group_particles.data() + first;
+          if (buffer.size() < n)
+            buffer.resize(n);
+          for (unsigned int j = 0; j < n; ++j)
+            {
+              const unsigned int base = vector_index[particles[j]];
+              for (unsigned int c = 0; c < 3; ++c)
+                buffer[j][c] = u.local_element(base + c);
+            }
+          for (unsigned int q = table.group_point_start[g];
+               q < table.group_point_start[g + 1];
+               ++q, ++out)
+            {
+              Tensor<2, 3> F = unit_symmetric_tensor<3>();
+              for (unsigned int e = table.entry_start[q];
+                   e < table.entry_start[q + 1];
+                   ++e)
+                {
+                  const Tensor<1, 3> &uI = buffer[table.entry_local[e]];
+                  const Tensor<1, 3> &dN = table.gradients[e];
+                  for (unsigned int a = 0; a < 3; ++a)
+                    for (unsigned int b = 0; b < 3; ++b)
+                      F[a][b] += uI[a] * dN[b];
+                }
+              result[out] = F;
+            }
+        }
+    }
+
+
+
+    void
+    EFGExplicitSystem::compute_forces(const double             time,
+                                      const double             time_step,
+                                      const DistributedVector &displacement,
+                                      const DistributedVector &,
+                                      DistributedVector &internal_force,
+                                      DistributedVector &external_force,
+                                      double            &plastic_work)
+    {
+      // A ghosted copy: the integrator's vectors stay unghosted.
+      if (u_ghosted.size() == 0)
+        initialize_vector(u_ghosted);
+      u_ghosted.copy_locally_owned_data_from(displacement);
+      u_ghosted.update_ghost_values();
+
+      // Internal force: F, one batched material update, scatter P Grad N.
+      deformation_gradients(cells, u_ghosted, F_new);
+      material->update(time_step,
+                       make_array_view(std::as_const(F_old)),
+                       make_array_view(std::as_const(F_new)),
+                       make_array_view(states),
+                       make_array_view(P),
+                       make_array_view(plastic_increment));
+      for (unsigned int q = 0; q < cells.n_points(); ++q)
+        plastic_work_local += plastic_increment[q] * cells.JxW[q];
+      F_old.swap(F_new);
+
+      internal_force = 0;
+      for (unsigned int g = 0; g < cells.n_groups(); ++g)
+        for_each_entry(cells,
+                       g,
+                       [&](const unsigned int i,
+                           const double,
+                           const Tensor<1, 3> &dN,
+                           const unsigned int  q) {
+                         // F_old now holds F_{n+1}; P belongs to it.
+                         const Tensor<1, 3> f    = P[q] * dN * cells.JxW[q];
+                         const unsigned int base = vector_index[i];
+                         for (unsigned int c = 0; c < 3; ++c)
+                           internal_force.local_element(base + c) += f[c];
+                       });
+      internal_force.compress(VectorOperation::add);
+
+      // Follower pressure on the inner surface (Nanson).
+      external_force = 0;
+      deformation_gradients(faces, u_ghosted, F_face);
+      pressure->pressures(make_array_view(std::as_const(face_x)),
+                          time,
+                          make_array_view(face_p));
+      unsigned int out = 0;
+      for (const unsigned int g : pressure_groups)
+        {
+          const unsigned int first_out = out;
+          const unsigned int q0        = faces.group_point_start[g];
+          out += faces.group_point_start[g + 1] - q0;
+          for_each_entry(faces,
+                         g,
+                         [&](const unsigned int i,
+                             const double       N,
+                             const Tensor<1, 3> &,
+                             const unsigned int q) {
+                           const unsigned int  k = first_out + (q - q0);
+                           const Tensor<2, 3> &F = F_face[k];
+                           const Tensor<1, 3>  t =
+                             -face_p[k] * determinant(F) *
+                             (transpose(invert(F)) * faces.normals[q]);
+                           const Tensor<1, 3> f    = N * faces.JxW[q] * t;
+                           const unsigned int base = vector_index[i];
+                           for (unsigned int c = 0; c < 3; ++c)
+                             external_force.local_element(base + c) += f[c];
+                         });
+        }
+      external_force.compress(VectorOperation::add);
+
+      plastic_work =
+        Utilities::MPI::sum(plastic_work_local, tria.get_communicator());
+    }
+
+
+
+    void
+    EFGExplicitSystem::apply_constraints(DistributedVector &acceleration) const
+    {
+      for (const unsigned int i : constrained)
+        acceleration.local_element(vector_index[i]) = 0;
+    }
+
+
+
+    double
+    EFGExplicitSystem::stable_time_step() const
+    {
+      const double c =
+        Utilities::MPI::max(material->max_dilatational_wave_speed(
+                              make_array_view(states)),
+                            tria.get_communicator());
+      return min_spacing / c;
+    }
+
+
+
+    types::global_dof_index
+    EFGExplicitSystem::n_quadrature_points() const
+    {
+      return Utilities::MPI::sum<types::global_dof_index>(
+        cells.n_points(), tria.get_communicator());
+    }
+
+
+
+    double
+    EFGExplicitSystem::material_volume() const
+    {
+      double volume = 0;
+      for (const double w : cells.JxW)
+        volume += w;
+      return Utilities::MPI::sum(volume, tria.get_communicator());
+    }
+
+
+
+    types::global_dof_index
+    EFGExplicitSystem::n_constrained_particles() const
+    {
+      return Utilities::MPI::sum<types::global_dof_index>(
+        constrained.size(), tria.get_communicator());
+    }
+
+
+
+    std::vector<std::array<double, 4>>
+    EFGExplicitSystem::particle_fields() const
+    {
+      // Two 3-component particle vectors carry the four weighted sums and
+      // the weight; ghost contributions go to the owners by compress(add).
+      DistributedVector first, second;
+      initialize_vector(first);
+      initialize_vector(second);
+      for (unsigned int g = 0; g < cells.n_groups(); ++g)
+        for_each_entry(cells,
+                       g,
+                       [&](const unsigned int i,
+                           const double       N,
+                           const Tensor<1, 3> &,
+                           const unsigned int q) {
+                         // F_old holds the deformation gradient of the current
+                         // stress.
+                         const SymmetricTensor<2, 3> sigma =
+                           Material::cauchy_stress(states[q], F_old[q]);
+                         const double w    = N * cells.JxW[q];
+                         const auto   base = vector_index[i];
+                         first.local_element(base) +=
+                           w * Material::von_mises_stress(sigma);
+                         first.local_element(base + 1) +=
+                           w * eigenvalues(sigma)[0];
+                         first.local_element(base + 2) +=
+                           w * states[q].equivalent_plastic_strain;
+                         second.local_element(base) +=
+                           w * states[q].temperature;
+                         second.local_element(base + 1) += w;
+                       });
+      first.compress(VectorOperation::add);
+      second.compress(VectorOperation::add);
+      std::vector<std::array<double, 4>> result(particle_set.n_locally_owned());
+      for (unsigned int i = 0; i < result.size(); ++i)
+        {
+          const auto   base = vector_index[i];
+          const double w    = second.local_element(base + 1);
+          const double s    = w != 0 ? 1. / w : 0.;
+          result[i]         = {{first.local_element(base) * s,
+                                first.local_element(base + 1) * s,
+                                first.local_element(base + 2) * s,
+                                second.local_element(base) * s}};
+        }
+      return result;
+    }
+
+
+
+    void
+    EFGExplicitSystem::evaluate(const EFG::ShapeTable<3> &table,
+                                const unsigned int        g,
+                                const DistributedVector  &vector,
+                                Tensor<1, 3>             &value,
+                                Tensor<2, 3>             *gradient) const
+    {
+      value = 0;
+      if (gradient)
+        *gradient = 0;
+      for_each_entry(table,
+                     g,
+                     [&](const unsigned int  i,
+                         const double        N,
+                         const Tensor<1, 3> &dN,
+                         const unsigned int) {
+                       Tensor<1, 3> uI;
+                       for (unsigned int c = 0; c < 3; ++c)
+                         uI[c] = vector.local_element(vector_index[i] + c);
+                       value += N * uI;
+                       if (gradient)
+                         *gradient += outer_product(uI, dN);
+                     });
+    }
+  } // namespace Solvers
+} // namespace meshfrac

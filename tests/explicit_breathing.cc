@@ -1,0 +1,156 @@
+// Breathing (n = 0) mode of an unnotched, axially fixed tube under a
+// suddenly applied internal pressure (verification.md, "Elastic tube
+// (dynamic)"), run through Simulation like the executable, and read back
+// from gauges.csv and statistics.csv:
+//
+// - frequency within 2% of f = (1 / 2 pi R) sqrt(E / (rho (1 - nu^2))) (the
+//   fixed ends suppress the axial strain: plane strain along the axis), from
+//   the upward crossings of the mean hoop strain over 3 periods;
+// - peak hoop strain within 5% of 2 (1 - nu^2) p R / (E h): twice the static
+//   hoop strain of the axially fixed thin tube (the 2 p R / (E h) of
+//   verification.md is the free-ends value; (1 - nu^2) = 0.89 is the
+//   plane-strain factor). 5%: the 64-sided polygonal wall, the thick-wall
+//   (Lame) correction of order h / 2R ~ 2% and the sampling of the peak at
+//   the time step (~1/600 of a period) together stay below that;
+// - energy: |kinetic + internal - external| stays below 0.5% of the peak
+//   external work over the run (issue 4), the central-difference scheme
+//   conserving energy to O(dt^2) with no damping.
+//
+// The tube: 10 mm long section of the experiment's tube (OD 41.3 mm, wall
+// 0.89 mm), 2 cells through the wall, 2 mm cells along and around (64
+// around), particles on the vertices: 1152 particles. A uniform breathing
+// state is an exact solution of the axially fixed (or free) tube, so a
+// short section suffices. Same output on 1 and 2 ranks.
+
+#include "tests.h"
+
+#include <cmath>
+#include <deal.II/base/mpi.h>
+#include <fstream>
+#include <iostream>
+#include <meshfrac/core/parameters.h>
+#include <meshfrac/core/simulation.h>
+#include <sstream>
+
+using namespace meshfrac;
+
+namespace
+{
+  /// Columns of a CSV file (header skipped).
+  std::vector<std::vector<double>>
+  read_csv(const std::string &filename)
+  {
+    std::ifstream                    in(filename);
+    std::string                      line;
+    std::vector<std::vector<double>> columns;
+    std::getline(in, line);
+    while (std::getline(in, line))
+      {
+        std::istringstream row(line);
+        std::string        item;
+        for (unsigned int c = 0; std::getline(row, item, ','); ++c)
+          {
+            if (columns.size() <= c)
+              columns.emplace_back();
+            columns[c].push_back(std::stod(item));
+          }
+      }
+    return columns;
+  }
+} // namespace
+
+int
+main(int argc, char **argv)
+{
+  dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+  meshfrac_test::Log                       log;
+
+  const double E = 69e9, rho = 2719, nu = 0.33, p = 1e6;
+  const double outer_radius = 0.5 * 0.0413, h = 0.00089;
+  const double R      = outer_radius - 0.5 * h;
+  const double f      = std::sqrt(E / (rho * (1 - nu * nu))) / (2 * M_PI * R);
+  const double period = 1 / f;
+
+  std::ostringstream input;
+  input << "set Output directory = result\n"
+        << "subsection Geometry\n  set Tube length = 0.01\n"
+        << "  set Notch length = 0\n"
+        << "  set Notch axial position = 0.005\n"
+        << "  subsection Mesh\n    set Cell size = 2e-3\n"
+        << "    set Far-field cell size = 0\n  end\nend\n"
+        << "subsection Solver\n  set End time = " << 3.3 * period << "\nend\n"
+        << "subsection Material\n  set Model = elastic\nend\n"
+        << "subsection Loading\n  set Model = constant pressure\n"
+        << "  set Pressure = " << p << "\nend\n"
+        << "subsection Boundary conditions\n"
+        << "  set Axial constraint = fixed ends\nend\n"
+        << "subsection Output\n  set Gauge points = mid:0.005:90\nend\n"
+        << "subsection Explicit dynamics\n  set Progress interval = 100\nend\n";
+  dealii::ParameterHandler prm;
+  Simulation::declare_parameters(prm);
+  prm.parse_input_from_string(input.str());
+  Parameters parameters;
+  parameters.parse(prm);
+  Simulation(prm, parameters).run();
+  MPI_Barrier(MPI_COMM_WORLD);
+
+  const auto  gauges     = read_csv("result/gauges.csv");
+  const auto  statistics = read_csv("result/statistics.csv");
+  const auto &t = gauges[0], &strain = gauges[1];
+
+  // Mean over whole periods, then the upward crossings of the mean.
+  double       peak = 0, sum = 0;
+  unsigned int n = 0;
+  for (unsigned int i = 0; i < t.size(); ++i)
+    {
+      peak = std::max(peak, strain[i]);
+      if (t[i] <= 3 * period)
+        {
+          sum += strain[i];
+          ++n;
+        }
+    }
+  const double        mean = sum / n;
+  std::vector<double> crossings;
+  for (unsigned int i = 1; i < t.size(); ++i)
+    if (strain[i - 1] < mean && strain[i] >= mean)
+      crossings.push_back(t[i - 1] + (mean - strain[i - 1]) /
+                                       (strain[i] - strain[i - 1]) *
+                                       (t[i] - t[i - 1]));
+  const double measured_period =
+    crossings.size() > 1 ?
+      (crossings.back() - crossings.front()) / (crossings.size() - 1) :
+      0;
+  const double frequency_error = (1 / measured_period - f) / f;
+  const double peak_expected   = 2 * (1 - nu * nu) * p * R / (E * h);
+
+  // Energy balance over the run, relative to the peak external work.
+  double worst = 0, max_external = 0;
+  for (unsigned int i = 0; i < statistics[0].size(); ++i)
+    {
+      worst        = std::max(worst,
+                       std::abs(statistics[3][i] + statistics[4][i] -
+                                statistics[6][i]));
+      max_external = std::max(max_external, statistics[6][i]);
+    }
+
+  log << std::setprecision(3) << "closed-form frequency " << f / 1e3
+      << " kHz, measured " << 1 / measured_period / 1e3 << " kHz over "
+      << crossings.size() - 1 << " periods: relative error "
+      << std::setprecision(1) << std::fixed << 100 * frequency_error << "%\n"
+      << std::defaultfloat << std::setprecision(3) << "peak hoop strain "
+      << peak << ", 2 (1 - nu^2) p R / (E h) = " << peak_expected << ", ratio "
+      << peak / peak_expected << '\n'
+      << "energy balance error / peak external work < 0.1%: "
+      << (worst / max_external < 1e-3 ? "yes" : "no") << '\n';
+  std::cout << "frequency error " << frequency_error << ", peak ratio "
+            << peak / peak_expected << ", energy error " << worst / max_external
+            << ", peak external work " << max_external << " J\n";
+  log.check(crossings.size() >= 3, "at least 2 periods measured");
+  log.check(std::abs(frequency_error) < 0.02, "frequency within 2%");
+  log.check(std::abs(peak / peak_expected - 1) < 0.05,
+            "peak hoop strain within 5%");
+  log.check(worst < 5e-3 * max_external,
+            "energy conserved to 0.5% of the peak energy");
+  return log.status();
+}
