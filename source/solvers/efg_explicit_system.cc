@@ -218,55 +218,88 @@ namespace meshfrac
         plastic_work_local += plastic_increment[q] * cells.JxW[q];
       F_old.swap(F_new);
 
+      // Scatter per group into the gather buffer (contiguous), then once
+      // into the vector.
       internal_force = 0;
       for (unsigned int g = 0; g < cells.n_groups(); ++g)
-        for_each_entry(cells,
-                       g,
-                       [&](const unsigned int i,
-                           const double,
-                           const Tensor<1, 3> &dN,
-                           const unsigned int  q) {
-                         // F_old now holds F_{n+1}; P belongs to it.
-                         const Tensor<1, 3> f    = P[q] * dN * cells.JxW[q];
-                         const unsigned int base = vector_index[i];
-                         for (unsigned int c = 0; c < 3; ++c)
-                           internal_force.local_element(base + c) += f[c];
-                       });
+        {
+          clear_buffer(cells, g);
+          for (unsigned int q = cells.group_point_start[g];
+               q < cells.group_point_start[g + 1];
+               ++q)
+            {
+              // F_old now holds F_{n+1}; P belongs to it.
+              const Tensor<2, 3> PJ = P[q] * cells.JxW[q];
+              for (unsigned int e = cells.entry_start[q];
+                   e < cells.entry_start[q + 1];
+                   ++e)
+                buffer[cells.entry_local[e]] += PJ * cells.gradients[e];
+            }
+          add_buffer(cells, g, internal_force);
+        }
       internal_force.compress(VectorOperation::add);
 
-      // Follower pressure on the inner surface (Nanson).
+      // Follower pressure on the inner surface (Nanson):
+      // t dA = -p J F^-T N dA0, once per point, then N_I t dA per entry.
       external_force = 0;
       deformation_gradients(faces, u_ghosted, F_face);
       pressure->pressures(make_array_view(std::as_const(face_x)),
                           time,
                           make_array_view(face_p));
-      unsigned int out = 0;
+      unsigned int k = 0;
       for (const unsigned int g : pressure_groups)
         {
-          const unsigned int first_out = out;
-          const unsigned int q0        = faces.group_point_start[g];
-          out += faces.group_point_start[g + 1] - q0;
-          for_each_entry(faces,
-                         g,
-                         [&](const unsigned int i,
-                             const double       N,
-                             const Tensor<1, 3> &,
-                             const unsigned int q) {
-                           const unsigned int  k = first_out + (q - q0);
-                           const Tensor<2, 3> &F = F_face[k];
-                           const Tensor<1, 3>  t =
-                             -face_p[k] * determinant(F) *
-                             (transpose(invert(F)) * faces.normals[q]);
-                           const Tensor<1, 3> f    = N * faces.JxW[q] * t;
-                           const unsigned int base = vector_index[i];
-                           for (unsigned int c = 0; c < 3; ++c)
-                             external_force.local_element(base + c) += f[c];
-                         });
+          clear_buffer(faces, g);
+          for (unsigned int q = faces.group_point_start[g];
+               q < faces.group_point_start[g + 1];
+               ++q, ++k)
+            {
+              const Tensor<2, 3> &F = F_face[k];
+              const Tensor<1, 3>  t = -face_p[k] * determinant(F) *
+                                     faces.JxW[q] *
+                                     (transpose(invert(F)) * faces.normals[q]);
+              for (unsigned int e = faces.entry_start[q];
+                   e < faces.entry_start[q + 1];
+                   ++e)
+                buffer[faces.entry_local[e]] += faces.values[e] * t;
+            }
+          add_buffer(faces, g, external_force);
         }
       external_force.compress(VectorOperation::add);
 
       plastic_work =
         Utilities::MPI::sum(plastic_work_local, tria.get_communicator());
+    }
+
+
+
+    void
+    EFGExplicitSystem::clear_buffer(const EFG::ShapeTable<3> &table,
+                                    const unsigned int        g) const
+    {
+      const unsigned int n =
+        table.group_particle_start[g + 1] - table.group_particle_start[g];
+      if (buffer.size() < n)
+        buffer.resize(n);
+      std::fill(buffer.begin(), buffer.begin() + n, Tensor<1, 3>());
+    }
+
+
+
+    void
+    EFGExplicitSystem::add_buffer(const EFG::ShapeTable<3> &table,
+                                  const unsigned int        g,
+                                  DistributedVector        &vector) const
+    {
+      const unsigned int  first     = table.group_particle_start[g];
+      const unsigned int  n         = table.group_particle_start[g + 1] - first;
+      const unsigned int *particles = table.group_particles.data() + first;
+      for (unsigned int j = 0; j < n; ++j)
+        {
+          const unsigned int base = vector_index[particles[j]];
+          for (unsigned int c = 0; c < 3; ++c)
+            vector.local_element(base + c) += buffer[j][c];
+        }
     }
 
 

@@ -162,6 +162,16 @@ namespace meshfrac
                             const DistributedVector           &u,
                             std::vector<dealii::Tensor<2, 3>> &result) const;
 
+      /// Zero the buffer for the particles of group @p g of @p table.
+      void
+      clear_buffer(const EFG::ShapeTable<3> &table, unsigned int g) const;
+
+      /// Add the buffer of group @p g of @p table to @p vector.
+      void
+      add_buffer(const EFG::ShapeTable<3> &table,
+                 unsigned int              g,
+                 DistributedVector        &vector) const;
+
       const dealii::parallel::distributed::Triangulation<3> &tria;
       EFG::ParticleSet<3>                                    particle_set;
       std::unique_ptr<EFG::NeighbourSearch<3>>               search;
