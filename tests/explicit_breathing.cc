@@ -18,10 +18,11 @@
 //
 // The tube: 10 mm long section of the experiment's tube (OD 41.3 mm, wall
 // 0.89 mm), 2 cells through the wall, 2 mm cells along and around (64
-// around), particles on the vertices: 1152 particles. A uniform breathing
+// around), particles on the vertices: 1365 particles. A uniform breathing
 // state is an exact solution of the axially fixed (or free) tube, so a
 // short section suffices. Same output on 1 and 2 ranks.
 
+#include "explicit_test_tools.h"
 #include "tests.h"
 
 #include <cmath>
@@ -33,31 +34,6 @@
 #include <sstream>
 
 using namespace meshfrac;
-
-namespace
-{
-  /// Columns of a CSV file (header skipped).
-  std::vector<std::vector<double>>
-  read_csv(const std::string &filename)
-  {
-    std::ifstream                    in(filename);
-    std::string                      line;
-    std::vector<std::vector<double>> columns;
-    std::getline(in, line);
-    while (std::getline(in, line))
-      {
-        std::istringstream row(line);
-        std::string        item;
-        for (unsigned int c = 0; std::getline(row, item, ','); ++c)
-          {
-            if (columns.size() <= c)
-              columns.emplace_back();
-            columns[c].push_back(std::stod(item));
-          }
-      }
-    return columns;
-  }
-} // namespace
 
 int
 main(int argc, char **argv)
@@ -71,31 +47,11 @@ main(int argc, char **argv)
   const double f      = std::sqrt(E / (rho * (1 - nu * nu))) / (2 * M_PI * R);
   const double period = 1 / f;
 
-  std::ostringstream input;
-  input << "set Output directory = result\n"
-        << "subsection Geometry\n  set Tube length = 0.01\n"
-        << "  set Notch length = 0\n"
-        << "  set Notch axial position = 0.005\n"
-        << "  subsection Mesh\n    set Cell size = 2e-3\n"
-        << "    set Far-field cell size = 0\n  end\nend\n"
-        << "subsection Solver\n  set End time = " << 3.3 * period << "\nend\n"
-        << "subsection Material\n  set Model = elastic\nend\n"
-        << "subsection Loading\n  set Model = constant pressure\n"
-        << "  set Pressure = " << p << "\nend\n"
-        << "subsection Boundary conditions\n"
-        << "  set Axial constraint = fixed ends\nend\n"
-        << "subsection Output\n  set Gauge points = mid:0.005:90\nend\n"
-        << "subsection Explicit dynamics\n  set Progress interval = 100\nend\n";
-  dealii::ParameterHandler prm;
-  Simulation::declare_parameters(prm);
-  prm.parse_input_from_string(input.str());
-  Parameters parameters;
-  parameters.parse(prm);
-  Simulation(prm, parameters).run();
-  MPI_Barrier(MPI_COMM_WORLD);
+  meshfrac_test::run_meshfrac(
+    meshfrac_test::tube_section_input(p, "elastic", 3.3 * period));
 
-  const auto  gauges     = read_csv("result/gauges.csv");
-  const auto  statistics = read_csv("result/statistics.csv");
+  const auto  gauges     = meshfrac_test::read_csv("result/gauges.csv");
+  const auto  statistics = meshfrac_test::read_csv("result/statistics.csv");
   const auto &t = gauges[0], &strain = gauges[1];
 
   // Mean over whole periods, then the upward crossings of the mean.

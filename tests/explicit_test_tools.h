@@ -1,0 +1,87 @@
+#ifndef meshfrac_tests_explicit_test_tools_h
+#define meshfrac_tests_explicit_test_tools_h
+
+// Helpers shared by the explicit-dynamics tests: the short tube section run
+// through Simulation, and reading its CSV output back.
+
+#include <deal.II/base/mpi.h>
+#include <deal.II/base/parameter_handler.h>
+#include <fstream>
+#include <meshfrac/core/parameters.h>
+#include <meshfrac/core/simulation.h>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace meshfrac_test
+{
+  /// The columns of a CSV file (header skipped).
+  inline std::vector<std::vector<double>>
+  read_csv(const std::string &filename)
+  {
+    std::ifstream                    in(filename);
+    std::string                      line;
+    std::vector<std::vector<double>> columns;
+    std::getline(in, line);
+    while (std::getline(in, line))
+      {
+        std::istringstream row(line);
+        std::string        item;
+        for (unsigned int c = 0; std::getline(row, item, ','); ++c)
+          {
+            if (columns.size() <= c)
+              columns.emplace_back();
+            columns[c].push_back(std::stod(item));
+          }
+      }
+    return columns;
+  }
+
+  /**
+   * Run meshfrac in-process on the parameter text @p input (output
+   * directory "result") and wait for all ranks. Collective.
+   */
+  inline void
+  run_meshfrac(const std::string &input)
+  {
+    dealii::ParameterHandler prm;
+    meshfrac::Simulation::declare_parameters(prm);
+    prm.parse_input_from_string(input);
+    meshfrac::Parameters parameters;
+    parameters.parse(prm);
+    meshfrac::Simulation(prm, parameters).run();
+    MPI_Barrier(MPI_COMM_WORLD);
+  }
+
+  /**
+   * The parameter text of an unnotched 10 mm section of the experiment's
+   * tube (2 mm cells, 2 through the wall), axially fixed ends, a pressure
+   * @p pressure applied suddenly, material model @p model, run to
+   * @p end_time, a gauge "mid" at mid-length.
+   */
+  inline std::string
+  tube_section_input(const double       pressure,
+                     const std::string &model,
+                     const double       end_time)
+  {
+    std::ostringstream input;
+    input << std::setprecision(17) << "set Output directory = result\n"
+          << "subsection Geometry\n  set Tube length = 0.01\n"
+          << "  set Notch length = 0\n"
+          << "  set Notch axial position = 0.005\n"
+          << "  subsection Mesh\n    set Cell size = 2e-3\n"
+          << "    set Far-field cell size = 0\n  end\nend\n"
+          << "subsection Solver\n  set End time = " << end_time << "\nend\n"
+          << "subsection Material\n  set Model = " << model << "\nend\n"
+          << "subsection Loading\n  set Model = constant pressure\n"
+          << "  set Pressure = " << pressure << "\nend\n"
+          << "subsection Boundary conditions\n"
+          << "  set Axial constraint = fixed ends\nend\n"
+          << "subsection Output\n  set Gauge points = mid:0.005:90\nend\n"
+          << "subsection Explicit dynamics\n"
+          << "  set Progress interval = 100\nend\n";
+    return input.str();
+  }
+} // namespace meshfrac_test
+
+#endif
