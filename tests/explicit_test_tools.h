@@ -55,14 +55,17 @@ namespace meshfrac_test
 
   /**
    * The parameter text of an unnotched 10 mm section of the experiment's
-   * tube (2 mm cells, 2 through the wall), axially fixed ends, a pressure
-   * @p pressure applied suddenly, material model @p model, run to
-   * @p end_time, a gauge "mid" at mid-length.
+   * tube (2 mm cells, 2 through the wall), axial constraint @p constraint,
+   * a pressure @p pressure reached linearly over @p ramp_time (0: applied
+   * suddenly), material model @p model, run to @p end_time, a gauge "mid"
+   * at mid-length.
    */
   inline std::string
   tube_section_input(const double       pressure,
                      const std::string &model,
-                     const double       end_time)
+                     const double       end_time,
+                     const std::string &constraint = "fixed ends",
+                     const double       ramp_time  = 0)
   {
     std::ostringstream input;
     input << std::setprecision(17) << "set Output directory = result\n"
@@ -74,9 +77,10 @@ namespace meshfrac_test
           << "subsection Solver\n  set End time = " << end_time << "\nend\n"
           << "subsection Material\n  set Model = " << model << "\nend\n"
           << "subsection Loading\n  set Model = constant pressure\n"
-          << "  set Pressure = " << pressure << "\nend\n"
+          << "  set Pressure = " << pressure << "\n"
+          << "  set Ramp time = " << ramp_time << "\nend\n"
           << "subsection Boundary conditions\n"
-          << "  set Axial constraint = fixed ends\nend\n"
+          << "  set Axial constraint = " << constraint << "\nend\n"
           << "subsection Output\n  set Gauge points = mid:0.005:90\nend\n"
           << "subsection Explicit dynamics\n"
           << "  set Progress interval = 100\nend\n";
