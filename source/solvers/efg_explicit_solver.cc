@@ -43,22 +43,37 @@ namespace meshfrac
           std::vector<Point<3>> owned_points;
           for (const auto &gauge : parameters.output.gauge_points)
             {
-              const double   theta = gauge.angle_degrees * M_PI / 180;
-              const Point<3> p(gauge.axial_position,
-                               radius * std::cos(theta),
-                               radius * std::sin(theta));
+              const double theta = gauge.angle_degrees * M_PI / 180;
               hoop_directions.emplace_back();
               hoop_directions.back()[1] = -std::sin(theta);
               hoop_directions.back()[2] = std::cos(theta);
-              bool found                = false;
-              for (const auto &cell : tria.active_cell_iterators())
-                if (cell->is_locally_owned() && cell->point_inside(p))
-                  {
-                    found = true;
-                    break;
-                  }
-              const unsigned int owner = Utilities::MPI::min(
-                found ? rank : numbers::invalid_unsigned_int, comm);
+              // The mid-wall point; in the notch slot, the middle of the
+              // ligament under it.
+              const auto at_radius = [&](const double r) {
+                return Point<3>(gauge.axial_position,
+                                r * std::cos(theta),
+                                r * std::sin(theta));
+              };
+              const auto owner_of = [&](const Point<3> &x) {
+                bool found = false;
+                for (const auto &cell : tria.active_cell_iterators())
+                  if (cell->is_locally_owned() && cell->point_inside(x))
+                    {
+                      found = true;
+                      break;
+                    }
+                return Utilities::MPI::min(
+                  found ? rank : numbers::invalid_unsigned_int, comm);
+              };
+              Point<3>     p     = at_radius(radius);
+              unsigned int owner = owner_of(p);
+              if (owner == numbers::invalid_unsigned_int &&
+                  geometry.has_notch())
+                {
+                  p     = at_radius(0.5 * (geometry.inner_radius() +
+                                       geometry.notch_bottom_radius()));
+                  owner = owner_of(p);
+                }
               if (owner == numbers::invalid_unsigned_int)
                 throw std::runtime_error("Output/Gauge points: gauge '" +
                                          gauge.name +

@@ -24,7 +24,8 @@ namespace meshfrac
      *    (largest of these energies so far) - every Statistics interval;
      *  - gauges.csv: time and the true hoop strain ln|F e_theta| of every
      *    Output/Gauge points entry at the mid-wall point (x, R_m cos theta,
-     *    R_m sin theta) (angle from +y, the notch, towards +z), evaluated
+     *    R_m sin theta) (angle from +y, the notch, towards +z; a point in
+     *    the notch slot moves to the middle of the ligament), evaluated
      *    with the MLS functions on the rank owning the cell of the point;
      *  - solution.pvd with .pvtu/.vtu point clouds of the particles (at
      *    their reference positions): displacement u_h(X_I), velocity
