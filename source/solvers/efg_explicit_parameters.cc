@@ -13,10 +13,12 @@ namespace meshfrac
         prm.declare_entry(
           "Courant factor",
           "0.5",
-          Double(0, 1),
+          Double(0, 4),
           "Time step = Courant factor x (smallest particle spacing, the "
           "shortest edge of a background cell) / (dilatational wave speed), "
-          "re-evaluated every step from the material state.");
+          "re-evaluated every step from the material state. The estimate is "
+          "conservative for the smooth MLS functions (runs were stable at 1); "
+          "above 1 the energy guard is what stops an unstable run.");
         prm.declare_entry(
           "Energy error limit",
           "0.05",

@@ -327,15 +327,33 @@ namespace meshfrac
                                     info.energy.kinetic,
                                     std::abs(info.energy.internal),
                                     std::abs(info.energy.external)});
+            // An unstable leapfrog run keeps the balance (the works follow
+            // the motion) but its internal forces do negative work: the
+            // stored energy, internal work minus plastic work, cannot be
+            // negative in a stable run.
+            const double stored =
+              peak_energy > 0 ?
+                (info.energy.internal - info.energy.plastic) / peak_energy :
+                0.;
             if (info.step >= unchecked_steps &&
-                energy_error() > dynamics.energy_error_limit)
+                (energy_error() > dynamics.energy_error_limit ||
+                 stored < -dynamics.energy_error_limit))
               {
                 std::ostringstream message;
-                message << "the energy balance error " << energy_error()
-                        << " (relative to the peak energy " << peak_energy
-                        << " J) exceeds Explicit dynamics/Energy error limit = "
-                        << dynamics.energy_error_limit << " at step "
-                        << info.step << ", time " << info.time
+                if (stored < -dynamics.energy_error_limit)
+                  message << "the stored energy (internal minus plastic work) "
+                             "is negative, "
+                          << stored << " of the peak energy " << peak_energy
+                          << " J, beyond Explicit dynamics/Energy error limit"
+                             " = "
+                          << dynamics.energy_error_limit;
+                else
+                  message << "the energy balance error " << energy_error()
+                          << " (relative to the peak energy " << peak_energy
+                          << " J) exceeds Explicit dynamics/Energy error "
+                             "limit = "
+                          << dynamics.energy_error_limit;
+                message << " at step " << info.step << ", time " << info.time
                         << " (kinetic energy " << info.energy.kinetic
                         << ", internal " << info.energy.internal
                         << ", external " << info.energy.external
