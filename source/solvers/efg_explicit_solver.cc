@@ -36,44 +36,22 @@ namespace meshfrac
           : system(system)
           , comm(tria.get_communicator())
         {
-          const auto  &geometry = parameters.geometry;
-          const double radius =
-            0.5 * (geometry.inner_radius() + geometry.outer_radius());
+          const auto           &geometry = parameters.geometry;
           const unsigned int    rank = Utilities::MPI::this_mpi_process(comm);
           std::vector<Point<3>> owned_points;
           for (const auto &gauge : parameters.output.gauge_points)
             {
-              const double theta = gauge.angle_degrees * M_PI / 180;
-              hoop_directions.emplace_back();
-              hoop_directions.back()[1] = -std::sin(theta);
-              hoop_directions.back()[2] = std::cos(theta);
-              // The mid-wall point; in the notch slot, the middle of the
-              // ligament under it.
-              const auto at_radius = [&](const double r) {
-                return Point<3>(gauge.axial_position,
-                                r * std::cos(theta),
-                                r * std::sin(theta));
-              };
-              const auto owner_of = [&](const Point<3> &x) {
-                bool found = false;
-                for (const auto &cell : tria.active_cell_iterators())
-                  if (cell->is_locally_owned() && cell->point_inside(x))
-                    {
-                      found = true;
-                      break;
-                    }
-                return Utilities::MPI::min(
-                  found ? rank : numbers::invalid_unsigned_int, comm);
-              };
-              Point<3>     p     = at_radius(radius);
-              unsigned int owner = owner_of(p);
-              if (owner == numbers::invalid_unsigned_int &&
-                  geometry.has_notch())
-                {
-                  p     = at_radius(0.5 * (geometry.inner_radius() +
-                                       geometry.notch_bottom_radius()));
-                  owner = owner_of(p);
-                }
+              const auto [p, hoop] = gauge_location(geometry, gauge);
+              hoop_directions.push_back(hoop);
+              bool found = false;
+              for (const auto &cell : tria.active_cell_iterators())
+                if (cell->is_locally_owned() && cell->point_inside(p))
+                  {
+                    found = true;
+                    break;
+                  }
+              const unsigned int owner = Utilities::MPI::min(
+                found ? rank : numbers::invalid_unsigned_int, comm);
               if (owner == numbers::invalid_unsigned_int)
                 throw std::runtime_error("Output/Gauge points: gauge '" +
                                          gauge.name +
@@ -181,6 +159,28 @@ namespace meshfrac
         DistributedVector           ghosted_velocity;
       };
     } // namespace
+
+
+
+    std::pair<Point<3>, Tensor<1, 3>>
+    gauge_location(const Geometry::GeometryParameters &geometry,
+                   const Postprocess::GaugePoint      &gauge)
+    {
+      const double theta = gauge.angle_degrees * M_PI / 180;
+      const double x     = gauge.axial_position;
+      double     r = 0.5 * (geometry.inner_radius() + geometry.outer_radius());
+      const bool in_slot =
+        geometry.has_notch() && x > geometry.notch_start() &&
+        x < geometry.notch_end() && std::cos(theta) > 0 &&
+        std::abs(r * std::sin(theta)) < 0.5 * geometry.notch_width &&
+        r * std::cos(theta) > geometry.notch_bottom_radius();
+      if (in_slot)
+        r = 0.5 * (geometry.inner_radius() + geometry.notch_bottom_radius());
+      Tensor<1, 3> hoop;
+      hoop[1] = -std::sin(theta);
+      hoop[2] = std::cos(theta);
+      return {Point<3>(x, r * std::cos(theta), r * std::sin(theta)), hoop};
+    }
 
 
 

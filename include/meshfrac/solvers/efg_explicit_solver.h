@@ -6,11 +6,22 @@
 #include <meshfrac/core/parameters.h>
 #include <ostream>
 #include <string>
+#include <utility>
 
 namespace meshfrac
 {
   namespace Solvers
   {
+    /**
+     * Where a strain gauge reads: the mid-wall point (x, R_m cos theta,
+     * R_m sin theta) of Output/Gauge points (angle from +y, the notch,
+     * towards +z) - or, if that point lies in the notch slot, the middle of
+     * the ligament under it - and the hoop direction e_theta there.
+     */
+    std::pair<dealii::Point<3>, dealii::Tensor<1, 3>>
+    gauge_location(const Geometry::GeometryParameters &geometry,
+                   const Postprocess::GaugePoint      &gauge);
+
     /**
      * The explicit total-Lagrangian EFG run (Solver/Method = EFG,
      * Analysis = explicit dynamics, End time > 0) on the background mesh
@@ -24,8 +35,7 @@ namespace meshfrac
      *    (largest of these energies so far) - every Statistics interval;
      *  - gauges.csv: time and the true hoop strain ln|F e_theta| of every
      *    Output/Gauge points entry at the mid-wall point (x, R_m cos theta,
-     *    R_m sin theta) (angle from +y, the notch, towards +z; a point in
-     *    the notch slot moves to the middle of the ligament), evaluated
+     *    R_m sin theta) of gauge_location(), evaluated
      *    with the MLS functions on the rank owning the cell of the point;
      *  - solution.pvd with .pvtu/.vtu point clouds of the particles (at
      *    their reference positions): displacement u_h(X_I), velocity
