@@ -16,4 +16,11 @@ get_property(_meshfrac_tests DIRECTORY PROPERTY TESTS)
 if(_meshfrac_tests)
   set_tests_properties(${_meshfrac_tests} PROPERTIES
     ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+  # NAME and NAME.mpirun=2 build the same executable: under ctest -j they
+  # must not run (and build) at the same time. deal.II only chains the
+  # mpirun variants among themselves, not with the plain one.
+  foreach(_test ${_meshfrac_tests})
+    string(REGEX REPLACE "\\.mpirun=[0-9]+" "" _executable "${_test}")
+    set_tests_properties(${_test} PROPERTIES RESOURCE_LOCK "${_executable}")
+  endforeach()
 endif()
