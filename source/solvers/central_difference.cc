@@ -89,15 +89,26 @@ namespace meshfrac
           compute_acceleration();
           v.add(0.5 * dt, a);
 
-          // Trapezoidal works over the increment du.
-          energy.internal += 0.5 * (du * f_int + du * f_int_old);
-          energy.external += 0.5 * (du * f_ext + du * f_ext_old);
-          double kinetic = 0;
+          // Trapezoidal works over the increment du and the kinetic energy,
+          // in one pass over the local entries and one reduction.
+          double local[3] = {0, 0, 0};
           for (unsigned int i = 0; i < v.locally_owned_size(); ++i)
-            kinetic += 0.5 * mass.local_element(i) * v.local_element(i) *
-                       v.local_element(i);
-          energy.kinetic =
-            dealii::Utilities::MPI::sum(kinetic, v.get_mpi_communicator());
+            {
+              const double d = du.local_element(i);
+              local[0] +=
+                d * (f_int.local_element(i) + f_int_old.local_element(i));
+              local[1] +=
+                d * (f_ext.local_element(i) + f_ext_old.local_element(i));
+              local[2] +=
+                mass.local_element(i) * v.local_element(i) * v.local_element(i);
+            }
+          double global[3];
+          dealii::Utilities::MPI::sum(dealii::ArrayView<const double>(local, 3),
+                                      v.get_mpi_communicator(),
+                                      dealii::ArrayView<double>(global, 3));
+          energy.internal += 0.5 * global[0];
+          energy.external += 0.5 * global[1];
+          energy.kinetic = 0.5 * global[2];
 
           check_stability();
           observer({step, time, dt, energy, u, v});
