@@ -18,11 +18,65 @@ namespace meshfrac
           Bool(),
           "Break bonds between particles where the criterion is met.");
         prm.declare_entry(
+          "Criterion",
+          "max principal stress",
+          Selection("max principal stress|equivalent plastic strain"),
+          "Where a point fails: the max principal Cauchy stress reaches "
+          "Critical stress factor x Material/Yield stress (paper), or the "
+          "equivalent plastic strain reaches Critical plastic strain.");
+        prm.declare_entry(
           "Critical stress factor",
           "3.0",
           Double(),
-          "Bonds break where the maximum principal stress reaches this "
+          "Points fail where the maximum principal Cauchy stress reaches this "
           "factor times Material/Yield stress (paper: 3).");
+        prm.declare_entry("Critical plastic strain",
+                          "1.0",
+                          Double(),
+                          "The critical equivalent plastic strain of "
+                          "Criterion = equivalent plastic strain.");
+        prm.declare_entry(
+          "Critical value scatter",
+          "0",
+          Double(),
+          "Relative half-width s of a uniform scatter of the critical value: "
+          "each point fails at (1 + s xi) times it, xi in [-1, 1) a "
+          "deterministic hash of the point's position (0: no scatter).");
+        prm.declare_entry("Evaluation interval",
+                          "1",
+                          Integer(),
+                          "Evaluate the criterion every this many steps.");
+        prm.declare_entry(
+          "Facet size factor",
+          "0.5",
+          Double(),
+          "Radius of a crack facet (an octagon through the failed point, "
+          "normal to the max principal direction) over the mean support "
+          "radius of the particles that see the point.");
+        prm.declare_entry(
+          "Shielding factor",
+          "4",
+          Double(),
+          "A point within this many facet radii of a crack facet can fail "
+          "only as an extension of that crack (within a quarter facet radius "
+          "of its plane, its facet then put into that plane): the max principal stress of a crack-tip field peaks "
+          "off the crack's plane, and without shielding a band of parallel "
+          "cracks grows. 0 switches shielding off.");
+        prm.declare_entry(
+          "Conditioning ratio",
+          "0.1",
+          Double(),
+          "A point whose MLS fit the cracks degrade to a reciprocal "
+          "condition number below this fraction of its initial one (or to "
+          "Shepard functions) is deactivated: it carries no stress, its "
+          "particles keep their mass. Such fits have large gradients, which "
+          "the stable time step does not cover.");
+        prm.declare_entry(
+          "Fragment mass fraction",
+          "1e-3",
+          Double(),
+          "Pieces of the bond graph lighter than this fraction of the total "
+          "mass are not counted as fragments.");
       }
       prm.leave_subsection();
     }
@@ -34,14 +88,51 @@ namespace meshfrac
     {
       prm.enter_subsection("Fracture");
       {
-        enable                 = prm.get_bool("Enable");
-        critical_stress_factor = prm.get_double("Critical stress factor");
+        enable                  = prm.get_bool("Enable");
+        criterion               = prm.get("Criterion");
+        critical_stress_factor  = prm.get_double("Critical stress factor");
+        critical_plastic_strain = prm.get_double("Critical plastic strain");
+        critical_value_scatter  = prm.get_double("Critical value scatter");
+        const long interval     = prm.get_integer("Evaluation interval");
+        require_input(interval >= 1,
+                      describe_entry("Fracture/Evaluation interval",
+                                     double(interval)) +
+                        " must be at least 1");
+        evaluation_interval    = interval;
+        facet_size_factor      = prm.get_double("Facet size factor");
+        fragment_mass_fraction = prm.get_double("Fragment mass fraction");
+        conditioning_ratio     = prm.get_double("Conditioning ratio");
+        shielding_factor       = prm.get_double("Shielding factor");
       }
       prm.leave_subsection();
       require_input(critical_stress_factor > 0,
                     describe_entry("Fracture/Critical stress factor",
                                    critical_stress_factor) +
                       " must be positive");
+      require_input(critical_plastic_strain > 0,
+                    describe_entry("Fracture/Critical plastic strain",
+                                   critical_plastic_strain) +
+                      " must be positive");
+      require_input(critical_value_scatter >= 0 && critical_value_scatter < 1,
+                    describe_entry("Fracture/Critical value scatter",
+                                   critical_value_scatter) +
+                      " must be in [0, 1)");
+      require_input(facet_size_factor > 0,
+                    describe_entry("Fracture/Facet size factor",
+                                   facet_size_factor) +
+                      " must be positive");
+      require_input(shielding_factor >= 0,
+                    describe_entry("Fracture/Shielding factor",
+                                   shielding_factor) +
+                      " must not be negative");
+      require_input(conditioning_ratio >= 0 && conditioning_ratio < 1,
+                    describe_entry("Fracture/Conditioning ratio",
+                                   conditioning_ratio) +
+                      " must be in [0, 1)");
+      require_input(fragment_mass_fraction >= 0 && fragment_mass_fraction < 1,
+                    describe_entry("Fracture/Fragment mass fraction",
+                                   fragment_mass_fraction) +
+                      " must be in [0, 1)");
     }
   } // namespace Fracture
 } // namespace meshfrac

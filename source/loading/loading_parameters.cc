@@ -55,6 +55,13 @@ namespace meshfrac
           "tube's ignition end x = 0: the tube point x reads the table at "
           "x + origin (a tube mounted further down a longer detonation "
           "tube).");
+        prm.declare_entry(
+          "Initial radial velocity",
+          "0",
+          Double(),
+          "Radial velocity [m/s] of the whole tube at t = 0 (outwards "
+          "positive), e.g. for an expanding-ring fragmentation test; it "
+          "counts as external work put in at t = 0.");
         GasParameters::declare(prm);
       }
       prm.leave_subsection();
@@ -67,12 +74,13 @@ namespace meshfrac
     {
       prm.enter_subsection("Loading");
       {
-        model              = prm.get("Model");
-        pressure           = prm.get_double("Pressure");
-        ramp_time          = prm.get_double("Ramp time");
-        outside_pressure   = prm.get_double("Outside pressure");
-        table_file         = prm.get("Table file");
-        table_axial_origin = prm.get_double("Table axial origin");
+        model                   = prm.get("Model");
+        pressure                = prm.get_double("Pressure");
+        ramp_time               = prm.get_double("Ramp time");
+        outside_pressure        = prm.get_double("Outside pressure");
+        table_file              = prm.get("Table file");
+        table_axial_origin      = prm.get_double("Table axial origin");
+        initial_radial_velocity = prm.get_double("Initial radial velocity");
         gas.parse(prm, "Loading/Gas");
       }
       prm.leave_subsection();

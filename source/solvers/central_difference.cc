@@ -34,6 +34,19 @@ namespace meshfrac
 
 
 
+    double
+    CentralDifference::kinetic_energy() const
+    {
+      const DistributedVector &mass  = system.lumped_mass();
+      double                   local = 0;
+      for (unsigned int i = 0; i < v.locally_owned_size(); ++i)
+        local +=
+          mass.local_element(i) * v.local_element(i) * v.local_element(i);
+      return 0.5 * dealii::Utilities::MPI::sum(local, v.get_mpi_communicator());
+    }
+
+
+
     void
     CentralDifference::check_stability() const
     {
@@ -42,13 +55,22 @@ namespace meshfrac
       if (!std::isfinite(norms) || !std::isfinite(energy.kinetic) ||
           !std::isfinite(energy.internal))
         message << "the solution is not finite";
-      // The error is meaningful once the external work exceeds round-off of
-      // the other energies; before that the relative measure is noise.
-      else if (energy.external >
-                 1e-12 * (energy.kinetic + std::abs(energy.internal)) &&
-               energy.relative_error() > settings.energy_error_limit)
+      // The first steps are not checked: the start-up error of the
+      // trapezoidal works is O(1) relative to the energy of a few steps.
+      else if (step < settings.unchecked_steps)
+        return;
+      else if (energy.relative_error() > settings.energy_error_limit)
         message << "the energy balance error " << energy.relative_error()
-                << " exceeds the limit " << settings.energy_error_limit;
+                << " (relative to the peak energy " << energy.peak
+                << " J) exceeds Explicit dynamics/Energy error limit = "
+                << settings.energy_error_limit;
+      else if (energy.relative_stored_energy() < -settings.energy_error_limit)
+        message << "the stored energy (internal minus plastic work) is "
+                   "negative, "
+                << energy.relative_stored_energy() << " of the peak energy "
+                << energy.peak
+                << " J, beyond Explicit dynamics/Energy error limit = "
+                << settings.energy_error_limit;
       else
         return;
       message << " at step " << step << ", time " << time << " (kinetic energy "
@@ -65,8 +87,13 @@ namespace meshfrac
       const std::function<void(const StepInfo &)> &observer)
     {
       const DistributedVector &mass = system.lumped_mass();
+      system.initial_velocity(v);
       system.compute_forces(time, 0, u, v, f_int, f_ext, energy.plastic);
       compute_acceleration();
+      // The initial kinetic energy counts as external work put in at t = 0.
+      energy.kinetic  = kinetic_energy();
+      energy.external = energy.kinetic;
+      energy.update_peak();
       observer({step, time, 0, energy, u, v});
 
       while (time < settings.end_time * (1 - 1e-12))
@@ -109,6 +136,7 @@ namespace meshfrac
           energy.internal += 0.5 * global[0];
           energy.external += 0.5 * global[1];
           energy.kinetic = 0.5 * global[2];
+          energy.update_peak();
 
           check_stability();
           observer({step, time, dt, energy, u, v});

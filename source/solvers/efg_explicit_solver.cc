@@ -3,9 +3,13 @@
 #include <deal.II/base/timer.h>
 #include <iomanip>
 #include <limits>
+#include <memory>
 #include <meshfrac/efg/visibility.h>
+#include <meshfrac/fracture/crack_statistics.h>
+#include <meshfrac/fracture/fracture_model.h>
+#include <meshfrac/postprocess/crack_output.h>
 #include <meshfrac/postprocess/csv_writer.h>
-#include <meshfrac/postprocess/particle_output.h>
+#include <meshfrac/postprocess/patch_series.h>
 #include <meshfrac/postprocess/progress_reporter.h>
 #include <meshfrac/solvers/central_difference.h>
 #include <meshfrac/solvers/efg_explicit_solver.h>
@@ -94,6 +98,13 @@ namespace meshfrac
           return total;
         }
 
+        /// The shape table of the gauges owned here (for crack updates).
+        EFG::ShapeTable<3> &
+        shape_table()
+        {
+          return table;
+        }
+
       private:
         const EFGExplicitSystem  &system;
         const MPI_Comm            comm;
@@ -115,20 +126,27 @@ namespace meshfrac
           : system(system)
           , writer(directory, "solution", system.particles().get_communicator())
         {
-          const auto &particles = system.particles();
+          const auto           &particles = system.particles();
+          std::vector<Point<3>> positions;
           for (unsigned int i = 0; i < particles.n_locally_owned(); ++i)
-            positions.push_back(particles.position(i));
+            {
+              positions.push_back(particles.position(i));
+              items.push_back({{particles.position(i)}});
+            }
           table.reinit_points(positions);
           table.compute(system.neighbour_search(), visibility, threshold);
           system.initialize_vector(ghosted_velocity);
         }
 
+        /// Write the state at @p time with the particles' @p damage.
         void
-        write(const double time, const DistributedVector &velocity)
+        write(const double               time,
+              const DistributedVector   &velocity,
+              const std::vector<double> &damage)
         {
           ghosted_velocity.copy_locally_owned_data_from(velocity);
           ghosted_velocity.update_ghost_values();
-          const unsigned int        n = positions.size();
+          const unsigned int        n = items.size();
           std::vector<Tensor<1, 3>> u(n), v(n);
           for (unsigned int i = 0; i < n; ++i)
             {
@@ -137,26 +155,33 @@ namespace meshfrac
               system.evaluate(table, i, ghosted_velocity, v[i], nullptr);
             }
           const auto                       fields = system.particle_fields();
-          std::vector<std::vector<double>> scalars(5, std::vector<double>(n));
+          std::vector<std::vector<double>> scalars(4, std::vector<double>(n));
           for (unsigned int i = 0; i < n; ++i)
             for (unsigned int k = 0; k < 4; ++k)
               scalars[k][i] = fields[i][k];
           writer.write(time,
-                       positions,
+                       items,
                        {{"displacement", u}, {"velocity", v}},
                        {{"effective_stress", scalars[0]},
                         {"max_principal_stress", scalars[1]},
                         {"equivalent_plastic_strain", scalars[2]},
                         {"temperature", scalars[3]},
-                        {"damage", scalars[4]}});
+                        {"damage", damage}});
+        }
+
+        /// The shape table at the particles (for crack updates).
+        EFG::ShapeTable<3> &
+        shape_table()
+        {
+          return table;
         }
 
       private:
-        const EFGExplicitSystem    &system;
-        Postprocess::ParticleOutput writer;
-        std::vector<Point<3>>       positions;
-        EFG::ShapeTable<3>          table;
-        DistributedVector           ghosted_velocity;
+        const EFGExplicitSystem                       &system;
+        Postprocess::PatchSeries<0>                    writer;
+        std::vector<Postprocess::PatchSeries<0>::Item> items;
+        EFG::ShapeTable<3>                             table;
+        DistributedVector                              ghosted_velocity;
       };
     } // namespace
 
@@ -198,31 +223,27 @@ namespace meshfrac
       const double   end_time = parameters.solver.end_time;
       const auto    &dynamics = parameters.explicit_dynamics;
 
-      // The notch slot (centred at angle 0, +y) is a void for visibility.
+      // The obstacles of the visibility criterion: the notch slot (if
+      // EFG/Visibility is on) and the crack facets of the fracture model.
       EFG::Visibility<3> obstacles;
-      if (geometry.has_notch())
-        obstacles.add_void(
-          BoundingBox<3>(std::make_pair(Point<3>(geometry.notch_start(),
-                                                 geometry.notch_bottom_radius(),
-                                                 -0.5 * geometry.notch_width),
-                                        Point<3>(geometry.notch_end(),
-                                                 geometry.outer_radius() +
-                                                   geometry.wall_thickness,
-                                                 0.5 * geometry.notch_width))),
-          1e-3 * geometry.notch_width);
-      const EFG::Visibility<3> *visibility =
-        parameters.efg.visibility ? &obstacles : nullptr;
+      if (parameters.efg.visibility)
+        EFG::add_notch_slot(geometry, obstacles);
 
       EFGExplicitSystem system(
         triangulation,
         parameters.efg,
-        visibility,
+        &obstacles,
         Material::create_material_model(parameters.material),
         Loading::create_pressure_history(parameters.loading,
                                          geometry.tube_length,
                                          end_time),
         parameters.boundary_conditions.axial_constraint == "fixed ends",
         geometry.tube_length);
+      if (const double v0 = parameters.loading.initial_radial_velocity; v0 != 0)
+        system.set_initial_velocity([v0](const Point<3> &x) {
+          const double r = std::hypot(x[1], x[2]);
+          return Tensor<1, 3>({0., v0 * x[1] / r, v0 * x[2] / r});
+        });
       const auto   n_particles = system.particles().n_global();
       const auto   n_points    = system.n_quadrature_points();
       const double volume      = system.material_volume();
@@ -236,11 +257,42 @@ namespace meshfrac
             << n_fixed << " axially constrained particles, stable step "
             << stable << " s\n";
 
-      Gauges         gauges(parameters, triangulation, system, visibility);
+      Gauges         gauges(parameters, triangulation, system, &obstacles);
       SolutionOutput solution(system,
-                              visibility,
+                              &obstacles,
                               parameters.efg.conditioning_threshold,
                               directory);
+
+      std::unique_ptr<Fracture::FractureModel> fracture;
+      if (parameters.fracture.enable)
+        {
+          fracture = std::make_unique<Fracture::FractureModel>(
+            parameters.fracture,
+            parameters.material.yield_stress,
+            system,
+            obstacles);
+          fracture->attach(gauges.shape_table());
+          fracture->attach(solution.shape_table());
+          const auto n_bonds = fracture->bonds().n_bonds();
+          if (root)
+            out << "meshfrac: fracture: " << n_bonds << " bonds, critical "
+                << (parameters.fracture.criterion == "max principal stress" ?
+                      "stress " + std::to_string(fracture->critical_stress()) +
+                        " Pa" :
+                      "plastic strain " +
+                        std::to_string(
+                          parameters.fracture.critical_plastic_strain))
+                << '\n';
+          summary.set("n_bonds", static_cast<std::int64_t>(n_bonds));
+        }
+      Postprocess::CrackOutput crack_output(directory, comm);
+      const double             notch_start = geometry.has_notch() ?
+                                               geometry.notch_start() :
+                                               0.5 * geometry.tube_length;
+      const double             notch_end   = geometry.has_notch() ?
+                                               geometry.notch_end() :
+                                               0.5 * geometry.tube_length;
+
       Postprocess::CsvWriter   statistics(directory + "/statistics.csv",
                                         {"time",
                                            "step",
@@ -251,7 +303,12 @@ namespace meshfrac
                                            "external_work",
                                            "broken_bonds",
                                            "fragments",
-                                           "energy_error"},
+                                           "energy_error",
+                                           "crack_facets",
+                                           "crack_area",
+                                           "crack_upstream",
+                                           "crack_downstream",
+                                           "crack_angle"},
                                         comm);
       std::vector<std::string> gauge_columns = {"time"};
       for (const auto &gauge : parameters.output.gauge_points)
@@ -265,37 +322,34 @@ namespace meshfrac
                                              dynamics.progress_interval);
 
       CentralDifference::Settings settings;
-      settings.end_time       = end_time;
-      settings.courant_factor = dynamics.courant_factor;
-      // The guard on the energy balance is applied here, relative to the
-      // peak energy of the run (see energy_error below): the integrator's
-      // measure, relative to the current energies, is meaningless whenever
-      // they all pass near zero (each period of a breathing tube). The
-      // integrator still stops a run that is not finite.
-      settings.energy_error_limit = std::numeric_limits<double>::infinity();
+      settings.end_time           = end_time;
+      settings.courant_factor     = dynamics.courant_factor;
+      settings.energy_error_limit = dynamics.energy_error_limit;
       CentralDifference integrator(system, settings);
 
-      double                   next_statistics = 0, next_output = 0;
-      double                   last_output_time = -1, last_row_time = -1;
-      const DistributedVector *velocity  = nullptr;
-      const EnergyBalance     *energy    = nullptr;
-      unsigned int             last_step = 0;
-      double                   last_time = 0, last_dt = 0;
+      double                    next_statistics = 0, next_output = 0;
+      double                    last_output_time = -1, last_row_time = -1;
+      const DistributedVector  *velocity  = nullptr;
+      const EnergyBalance      *energy    = nullptr;
+      unsigned int              last_step = 0;
+      double                    last_time = 0, last_dt = 0;
+      std::uint64_t             broken_bonds = 0;
+      unsigned int              fragments    = 1;
+      Fracture::CrackStatistics crack;
 
-      // |kinetic + internal - external| / the largest energy so far; the
-      // first steps are not checked (the start-up error of the trapezoidal
-      // works is O(1) relative to the energy of a few steps).
-      double     peak_energy  = 0;
-      const auto energy_error = [&]() {
-        return peak_energy > 0 ? std::abs(energy->kinetic + energy->internal -
-                                          energy->external) /
-                                   peak_energy :
-                                 0.;
+      // Fracture state of the statistics (collective).
+      const auto measure_fracture = [&]() {
+        if (!fracture)
+          return;
+        broken_bonds = fracture->bonds().n_broken_bonds();
+        fragments    = fracture->n_fragments();
+        crack        = Fracture::CrackStatistics::measure(fracture->facets(),
+                                                   notch_start,
+                                                   notch_end);
       };
-      const unsigned int unchecked_steps = 20;
-
       const auto write_row =
         [&](const double time, const unsigned int step, const double dt) {
+          measure_fracture();
           statistics.add_row({time,
                               double(step),
                               dt,
@@ -303,9 +357,14 @@ namespace meshfrac
                               energy->internal,
                               energy->plastic,
                               energy->external,
-                              0.,
-                              0.,
-                              energy_error()});
+                              double(broken_bonds),
+                              double(fragments),
+                              energy->relative_error(),
+                              fracture ? double(fracture->facets().size()) : 0.,
+                              crack.area,
+                              crack.upstream,
+                              crack.downstream,
+                              crack.angle_degrees});
           std::vector<double> row = {time};
           for (const double e :
                gauges.hoop_strains(system.ghosted_displacement()))
@@ -313,52 +372,45 @@ namespace meshfrac
           gauge_file.add_row(row);
           last_row_time = time;
         };
+      const auto write_output = [&](const double time) {
+        solution.write(time,
+                       *velocity,
+                       fracture ? fracture->bonds().damage() :
+                                  std::vector<double>(
+                                    system.particles().n_locally_owned(), 0.));
+        if (fracture)
+          {
+            const auto [facets, displacements] = fracture->owned_facets();
+            crack_output.write(time, facets, displacements);
+          }
+        last_output_time = time;
+      };
 
       Timer loop_timer(comm, true);
       try
         {
           integrator.run([&](const CentralDifference::StepInfo &info) {
-            velocity    = &info.velocity;
-            energy      = &info.energy;
-            last_step   = info.step;
-            last_time   = info.time;
-            last_dt     = info.time_step;
-            peak_energy = std::max({peak_energy,
-                                    info.energy.kinetic,
-                                    std::abs(info.energy.internal),
-                                    std::abs(info.energy.external)});
-            // An unstable leapfrog run keeps the balance (the works follow
-            // the motion) but its internal forces do negative work: the
-            // stored energy, internal work minus plastic work, cannot be
-            // negative in a stable run.
-            const double stored =
-              peak_energy > 0 ?
-                (info.energy.internal - info.energy.plastic) / peak_energy :
-                0.;
-            if (info.step >= unchecked_steps &&
-                (energy_error() > dynamics.energy_error_limit ||
-                 stored < -dynamics.energy_error_limit))
+            velocity  = &info.velocity;
+            energy    = &info.energy;
+            last_step = info.step;
+            last_time = info.time;
+            last_dt   = info.time_step;
+            if (fracture)
               {
-                std::ostringstream message;
-                if (stored < -dynamics.energy_error_limit)
-                  message << "the stored energy (internal minus plastic work) "
-                             "is negative, "
-                          << stored << " of the peak energy " << peak_energy
-                          << " J, beyond Explicit dynamics/Energy error limit"
-                             " = "
-                          << dynamics.energy_error_limit;
-                else
-                  message << "the energy balance error " << energy_error()
-                          << " (relative to the peak energy " << peak_energy
-                          << " J) exceeds Explicit dynamics/Energy error "
-                             "limit = "
-                          << dynamics.energy_error_limit;
-                message << " at step " << info.step << ", time " << info.time
-                        << " (kinetic energy " << info.energy.kinetic
-                        << ", internal " << info.energy.internal
-                        << ", external " << info.energy.external
-                        << "): the run is unstable; reduce the Courant factor";
-                throw std::runtime_error(message.str());
+                const bool first = fracture->facets().empty();
+                if (fracture->evaluate(info.step, info.time) > 0 && first &&
+                    root)
+                  {
+                    const auto &facet = fracture->facets().front();
+                    out << "meshfrac: fracture: first failure at t = "
+                        << info.time << " s, step " << info.step
+                        << ", x = " << facet.centre[0] << " m, angle "
+                        << std::atan2(facet.centre[2], facet.centre[1]) * 180 /
+                             M_PI
+                        << " deg, radius "
+                        << std::hypot(facet.centre[1], facet.centre[2])
+                        << " m\n";
+                  }
               }
             const bool   last  = info.time >= end_time * (1 - 1e-12);
             const double slack = 1e-9 * end_time;
@@ -371,12 +423,14 @@ namespace meshfrac
                 (dynamics.output_interval > 0 &&
                  info.time >= next_output - slack))
               {
-                solution.write(info.time, info.velocity);
-                last_output_time = info.time;
-                next_output      = info.time + dynamics.output_interval;
+                write_output(info.time);
+                next_output = info.time + dynamics.output_interval;
               }
-            progress.report(
-              info.step, info.time, info.time_step, energy_error(), last);
+            progress.report(info.step,
+                            info.time,
+                            info.time_step,
+                            info.energy.relative_error(),
+                            last);
           });
         }
       catch (const std::exception &)
@@ -388,7 +442,7 @@ namespace meshfrac
               if (last_row_time != last_time)
                 write_row(last_time, last_step, last_dt);
               if (last_output_time != last_time)
-                solution.write(last_time, *velocity);
+                write_output(last_time);
             }
           throw;
         }
@@ -410,16 +464,40 @@ namespace meshfrac
       summary.set("internal_energy", energy->internal);
       summary.set("plastic_work", energy->plastic);
       summary.set("external_work", energy->external);
-      summary.set("energy_error", energy_error());
-      summary.set("broken_bonds", static_cast<std::int64_t>(0));
-      summary.set("fragments", static_cast<std::int64_t>(0));
+      summary.set("energy_error", energy->relative_error());
+      summary.set("broken_bonds", static_cast<std::int64_t>(broken_bonds));
+      summary.set("fragments", static_cast<std::int64_t>(fragments));
+      if (fracture)
+        {
+          summary.set("crack_facets",
+                      static_cast<std::int64_t>(fracture->facets().size()));
+          summary.set("crack_area", crack.area);
+          summary.set("crack_upstream", crack.upstream);
+          summary.set("crack_downstream", crack.downstream);
+          summary.set("crack_angle", crack.angle_degrees);
+          if (!fracture->facets().empty())
+            {
+              const auto &facet = fracture->facets().front();
+              summary.set("first_failure_time", facet.time);
+              summary.set("first_failure_x", facet.centre[0]);
+              summary.set("first_failure_angle",
+                          std::atan2(facet.centre[2], facet.centre[1]) * 180 /
+                            M_PI);
+            }
+        }
       summary.set("wall_time_s", wall);
+      summary.set("time_internal_force_s",
+                  Utilities::MPI::max(system.internal_force_time(), comm));
+      summary.set("time_material_update_s",
+                  Utilities::MPI::max(system.material_update_time(), comm));
       summary.set("particle_steps_per_second",
                   wall > 0 ? double(n_particles) * steps / wall : 0.);
       if (root)
         out << "meshfrac: " << steps << " steps in " << std::setprecision(4)
             << wall << " s: " << double(n_particles) * steps / wall
-            << " particle-steps/s, energy error " << energy_error() << '\n';
+            << " particle-steps/s, energy error " << energy->relative_error()
+            << ", " << broken_bonds << " broken bonds, " << fragments
+            << " fragments\n";
     }
   } // namespace Solvers
 } // namespace meshfrac

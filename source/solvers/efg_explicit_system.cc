@@ -131,6 +131,10 @@ namespace meshfrac
       P.resize(n_points);
       states.assign(n_points, material->initial_state());
       plastic_increment.resize(n_points);
+      active.assign(n_points, true);
+      initial_rcond = cells.rcond;
+      internal_force_timer.reset();
+      material_timer.reset();
     }
 
 
@@ -207,13 +211,25 @@ namespace meshfrac
       u_ghosted.update_ghost_values();
 
       // Internal force: F, one batched material update, scatter P Grad N.
+      internal_force_timer.start();
       deformation_gradients(cells, u_ghosted, F_new);
+      internal_force_timer.stop();
+      material_timer.start();
       material->update(time_step,
                        make_array_view(std::as_const(F_old)),
                        make_array_view(std::as_const(F_new)),
                        make_array_view(states),
                        make_array_view(P),
                        make_array_view(plastic_increment));
+      material_timer.stop();
+      internal_force_timer.start();
+      for (unsigned int q = 0; q < cells.n_points(); ++q)
+        if (!active[q])
+          {
+            states[q].kirchhoff_stress = 0;
+            P[q]                       = 0;
+            plastic_increment[q]       = 0;
+          }
       for (unsigned int q = 0; q < cells.n_points(); ++q)
         plastic_work_local += plastic_increment[q] * cells.JxW[q];
       F_old.swap(F_new);
@@ -238,6 +254,7 @@ namespace meshfrac
           add_buffer(cells, g, internal_force);
         }
       internal_force.compress(VectorOperation::add);
+      internal_force_timer.stop();
 
       // Follower pressure on the inner surface (Nanson):
       // t dA = -p J F^-T N dA0, once per point, then N_I t dA per entry.
@@ -325,6 +342,124 @@ namespace meshfrac
 
 
 
+    void
+    EFGExplicitSystem::initial_velocity(DistributedVector &velocity) const
+    {
+      velocity = 0;
+      if (velocity_field)
+        for (unsigned int i = 0; i < particle_set.n_locally_owned(); ++i)
+          {
+            const Tensor<1, 3> v = velocity_field(particle_set.position(i));
+            for (unsigned int c = 0; c < 3; ++c)
+              velocity.local_element(vector_index[i] + c) = v[c];
+          }
+    }
+
+
+
+    void
+    EFGExplicitSystem::set_initial_velocity(
+      std::function<Tensor<1, 3>(const Point<3> &)> field)
+    {
+      velocity_field = std::move(field);
+    }
+
+
+
+    unsigned int
+    EFGExplicitSystem::group_of_point(const unsigned int q) const
+    {
+      const auto next = std::upper_bound(cells.group_point_start.begin(),
+                                         cells.group_point_start.end(),
+                                         q);
+      return (next - cells.group_point_start.begin()) - 1;
+    }
+
+
+
+    SymmetricTensor<2, 3>
+    EFGExplicitSystem::cauchy_stress(const unsigned int q) const
+    {
+      return Material::cauchy_stress(states[q], F_old[q]);
+    }
+
+
+
+    std::pair<double, Tensor<1, 3>>
+    EFGExplicitSystem::max_principal_stress(const unsigned int q) const
+    {
+      const SymmetricTensor<2, 3> sigma     = cauchy_stress(q);
+      const auto                  principal = eigenvectors(sigma);
+      const Tensor<1, 3>          N = transpose(F_old[q]) * principal[0].second;
+      return {principal[0].first, N / N.norm()};
+    }
+
+
+
+    double
+    EFGExplicitSystem::support_radius_at(const unsigned int q) const
+    {
+      const unsigned int  g = group_of_point(q);
+      const unsigned int *particles =
+        cells.group_particles.data() + cells.group_particle_start[g];
+      double sum = 0;
+      for (unsigned int e = cells.entry_start[q]; e < cells.entry_start[q + 1];
+           ++e)
+        sum += particle_set.support_radius(particles[cells.entry_local[e]]);
+      const unsigned int n = cells.entry_start[q + 1] - cells.entry_start[q];
+      return n > 0 ? sum / n : 0.;
+    }
+
+
+
+    Tensor<1, 3>
+    EFGExplicitSystem::point_displacement(const unsigned int q) const
+    {
+      const unsigned int  g = group_of_point(q);
+      const unsigned int *particles =
+        cells.group_particles.data() + cells.group_particle_start[g];
+      Tensor<1, 3> u;
+      for (unsigned int e = cells.entry_start[q]; e < cells.entry_start[q + 1];
+           ++e)
+        {
+          const auto base = vector_index[particles[cells.entry_local[e]]];
+          for (unsigned int c = 0; c < 3; ++c)
+            u[c] += cells.values[e] * u_ghosted.local_element(base + c);
+        }
+      return u;
+    }
+
+
+
+    void
+    EFGExplicitSystem::deactivate(const unsigned int q)
+    {
+      active[q]                  = false;
+      states[q].kirchhoff_stress = 0;
+      P[q]                       = 0;
+    }
+
+
+
+    unsigned int
+    EFGExplicitSystem::rebuild_near(const std::vector<BoundingBox<3>> &regions,
+                                    const double conditioning_ratio)
+    {
+      const unsigned int n_rebuilt = cells.update(regions);
+      faces.update(regions);
+      if (u_ghosted.size() > 0)
+        deformation_gradients(cells, u_ghosted, F_old);
+      for (unsigned int q = 0; q < cells.n_points(); ++q)
+        if (active[q] &&
+            (cells.status[q] == EFG::MLSStatus::shepard ||
+             cells.status[q] == EFG::MLSStatus::removed ||
+             cells.rcond[q] < conditioning_ratio * initial_rcond[q]))
+          deactivate(q);
+      return n_rebuilt;
+    }
+
+
+
     types::global_dof_index
     EFGExplicitSystem::n_quadrature_points() const
     {
@@ -354,14 +489,22 @@ namespace meshfrac
 
 
 
-    std::vector<std::array<double, 4>>
-    EFGExplicitSystem::particle_fields() const
+    std::vector<double>
+    EFGExplicitSystem::project_to_particles(
+      const std::vector<double> &point_values,
+      const unsigned int         n_components) const
     {
-      // Two 3-component particle vectors carry the four weighted sums and
-      // the weight; ghost contributions go to the owners by compress(add).
-      DistributedVector first, second;
-      initialize_vector(first);
-      initialize_vector(second);
+      // ceil((n + 1) / 3) 3-component particle vectors carry the weighted
+      // sums and the weight; ghost contributions go to the owners by
+      // compress(add), the owners' results back by update_ghost_values().
+      const unsigned int             n_vectors = (n_components + 3) / 3;
+      std::vector<DistributedVector> sums(n_vectors);
+      for (DistributedVector &vector : sums)
+        initialize_vector(vector);
+      const auto slot = [&](const unsigned int i,
+                            const unsigned int k) -> double & {
+        return sums[k / 3].local_element(vector_index[i] + k % 3);
+      };
       for (unsigned int g = 0; g < cells.n_groups(); ++g)
         for_each_entry(cells,
                        g,
@@ -369,35 +512,77 @@ namespace meshfrac
                            const double       N,
                            const Tensor<1, 3> &,
                            const unsigned int q) {
-                         // F_old holds the deformation gradient of the current
-                         // stress.
-                         const SymmetricTensor<2, 3> sigma =
-                           Material::cauchy_stress(states[q], F_old[q]);
-                         const double w    = N * cells.JxW[q];
-                         const auto   base = vector_index[i];
-                         first.local_element(base) +=
-                           w * Material::von_mises_stress(sigma);
-                         first.local_element(base + 1) +=
-                           w * eigenvalues(sigma)[0];
-                         first.local_element(base + 2) +=
-                           w * states[q].equivalent_plastic_strain;
-                         second.local_element(base) +=
-                           w * states[q].temperature;
-                         second.local_element(base + 1) += w;
+                         const double w = N * cells.JxW[q];
+                         for (unsigned int k = 0; k < n_components; ++k)
+                           slot(i, k) += w * point_values[q * n_components + k];
+                         slot(i, n_components) += w;
                        });
-      first.compress(VectorOperation::add);
-      second.compress(VectorOperation::add);
+      for (DistributedVector &vector : sums)
+        vector.compress(VectorOperation::add);
+      for (unsigned int i = 0; i < particle_set.n_locally_owned(); ++i)
+        {
+          const double w = slot(i, n_components);
+          const double s = w != 0 ? 1. / w : 0.;
+          for (unsigned int k = 0; k < n_components; ++k)
+            slot(i, k) *= s;
+        }
+      for (DistributedVector &vector : sums)
+        vector.update_ghost_values();
+      std::vector<double> result(particle_set.n_local() * n_components);
+      for (unsigned int i = 0; i < particle_set.n_local(); ++i)
+        for (unsigned int k = 0; k < n_components; ++k)
+          result[i * n_components + k] = slot(i, k);
+      return result;
+    }
+
+
+
+    std::vector<std::array<double, 4>>
+    EFGExplicitSystem::particle_fields() const
+    {
+      std::vector<double> values(4 * cells.n_points());
+      for (unsigned int q = 0; q < cells.n_points(); ++q)
+        {
+          // F_old holds the deformation gradient of the current stress.
+          const SymmetricTensor<2, 3> sigma = cauchy_stress(q);
+          values[4 * q]                     = Material::von_mises_stress(sigma);
+          values[4 * q + 1]                 = eigenvalues(sigma)[0];
+          values[4 * q + 2] = states[q].equivalent_plastic_strain;
+          values[4 * q + 3] = states[q].temperature;
+        }
+      const std::vector<double> projected = project_to_particles(values, 4);
       std::vector<std::array<double, 4>> result(particle_set.n_locally_owned());
       for (unsigned int i = 0; i < result.size(); ++i)
+        for (unsigned int k = 0; k < 4; ++k)
+          result[i][k] = projected[4 * i + k];
+      return result;
+    }
+
+
+
+    std::vector<SymmetricTensor<2, 3>>
+    EFGExplicitSystem::smoothed_stresses() const
+    {
+      std::vector<double> values(6 * cells.n_points());
+      for (unsigned int q = 0; q < cells.n_points(); ++q)
         {
-          const auto   base = vector_index[i];
-          const double w    = second.local_element(base + 1);
-          const double s    = w != 0 ? 1. / w : 0.;
-          result[i]         = {{first.local_element(base) * s,
-                                first.local_element(base + 1) * s,
-                                first.local_element(base + 2) * s,
-                                second.local_element(base) * s}};
+          const SymmetricTensor<2, 3> sigma = cauchy_stress(q);
+          for (unsigned int k = 0; k < 6; ++k)
+            values[6 * q + k] = sigma.access_raw_entry(k);
         }
+      const std::vector<double> projected = project_to_particles(values, 6);
+      std::vector<SymmetricTensor<2, 3>> result(cells.n_points());
+      for (unsigned int g = 0; g < cells.n_groups(); ++g)
+        for_each_entry(cells,
+                       g,
+                       [&](const unsigned int i,
+                           const double       N,
+                           const Tensor<1, 3> &,
+                           const unsigned int q) {
+                         for (unsigned int k = 0; k < 6; ++k)
+                           result[q].access_raw_entry(k) +=
+                             N * projected[6 * i + k];
+                       });
       return result;
     }
 

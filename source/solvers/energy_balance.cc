@@ -6,12 +6,27 @@ namespace meshfrac
 {
   namespace Solvers
   {
+    void
+    EnergyBalance::update_peak()
+    {
+      peak = std::max(
+        {peak, std::abs(kinetic), std::abs(internal), std::abs(external)});
+    }
+
+
+
     double
     EnergyBalance::relative_error() const
     {
-      const double scale =
-        std::max({std::abs(kinetic), std::abs(internal), std::abs(external)});
-      return scale > 0 ? std::abs(kinetic + internal - external) / scale : 0.;
+      return peak > 0 ? std::abs(kinetic + internal - external) / peak : 0.;
+    }
+
+
+
+    double
+    EnergyBalance::relative_stored_energy() const
+    {
+      return peak > 0 ? (internal - plastic) / peak : 0.;
     }
   } // namespace Solvers
 } // namespace meshfrac

@@ -92,7 +92,8 @@ main(int argc, char **argv)
   std::ifstream summary(std::filesystem::path(output_directory_of(prm_file)) /
                         "summary.json");
   out << "summary.json:\n";
-  static const std::regex skipped("wall_time|per_second|n_mpi_ranks");
+  static const std::regex skipped(
+    "wall_time|per_second|time_.*_s\"|n_mpi_ranks");
   for (std::string line; std::getline(summary, line);)
     if (!std::regex_search(line, skipped))
       out << normalise_numbers(line) << '\n';

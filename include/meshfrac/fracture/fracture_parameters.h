@@ -2,19 +2,38 @@
 #define meshfrac_fracture_fracture_parameters_h
 
 #include <deal.II/base/parameter_handler.h>
+#include <string>
 
 namespace meshfrac
 {
   namespace Fracture
   {
     /**
-     * Subsection Fracture: bond breaking at a critical maximum principal
-     * stress (physics.md section 4).
+     * Subsection Fracture: bond breaking where a failure criterion is met
+     * (physics.md section 4), with crack facets cutting the shape functions
+     * through the visibility criterion.
      */
     struct FractureParameters
     {
-      bool   enable                 = true;
-      double critical_stress_factor = 3.0;
+      bool enable = true;
+      /// "max principal stress" (default) or "equivalent plastic strain".
+      std::string criterion               = "max principal stress";
+      double      critical_stress_factor  = 3.0;
+      double      critical_plastic_strain = 1.0;
+      /// Relative half-width of the uniform scatter of the critical value.
+      double critical_value_scatter = 0;
+      /// Evaluate the criterion every this many steps.
+      unsigned int evaluation_interval = 1;
+      /// Facet radius over the mean support radius at the failed point.
+      double facet_size_factor = 0.5;
+      /// Near a facet (this many facet radii) points fail only in its plane.
+      double shielding_factor = 4;
+      /// Points cut by cracks to below this fraction of their initial
+      /// reciprocal condition number are deactivated.
+      double conditioning_ratio = 0.1;
+      /// Pieces lighter than this fraction of the total mass are no
+      /// fragments.
+      double fragment_mass_fraction = 1e-3;
 
       /// Declare subsection Fracture in @p prm.
       static void

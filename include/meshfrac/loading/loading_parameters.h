@@ -29,6 +29,8 @@ namespace meshfrac
       std::string table_file;
       /// The table's axial coordinate of the tube's ignition end x = 0 [m].
       double table_axial_origin = 0;
+      /// Radial velocity of the tube at t = 0 [m/s].
+      double initial_radial_velocity = 0;
       /// Subsection Loading/Gas.
       GasParameters gas;
 

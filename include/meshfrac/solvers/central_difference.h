@@ -21,8 +21,9 @@ namespace meshfrac
      * increment, kinetic energy 1/2 v M v at full steps.
      *
      * The run stops with a diagnostic (std::runtime_error) when a value is
-     * not finite or the energy balance error exceeds the limit once the
-     * external work is no longer negligible.
+     * not finite or, after the first unchecked_steps steps, when the energy
+     * balance error relative to the peak energy (EnergyBalance) exceeds the
+     * limit or the stored energy is negative beyond it.
      */
     class CentralDifference
     {
@@ -34,6 +35,8 @@ namespace meshfrac
         double courant_factor = 0.5;
         /// Stop when EnergyBalance::relative_error() exceeds this.
         double energy_error_limit = 0.05;
+        /// Steps at the start that the energy check skips.
+        unsigned int unchecked_steps = 20;
       };
 
       /// The state after a step, for observers (output, progress).
@@ -67,6 +70,10 @@ namespace meshfrac
       /// a = M^-1 (f_ext - f_int), constrained; zero where there is no mass.
       void
       compute_acceleration();
+
+      /// 1/2 v M v (collective).
+      double
+      kinetic_energy() const;
 
       /// Throw if the state is not finite or the energy balance is broken.
       void

@@ -2,8 +2,11 @@
 #define meshfrac_solvers_efg_explicit_system_h
 
 #include <array>
+#include <deal.II/base/symmetric_tensor.h>
 #include <deal.II/base/tensor.h>
+#include <deal.II/base/timer.h>
 #include <deal.II/distributed/tria.h>
+#include <functional>
 #include <memory>
 #include <meshfrac/efg/efg_parameters.h>
 #include <meshfrac/efg/neighbour_search.h>
@@ -44,6 +47,12 @@ namespace meshfrac
      * constrained and u_h,x = 0 there exactly; the price is a slightly
      * stiffer band of one support radius at each end (axial motion only;
      * radial motion stays free).
+     *
+     * Fracture (Fracture::FractureModel) works through the per-point
+     * interface below: the max principal stress at the cell quadrature
+     * points, deactivate() for a failed point (its stress is zero from then
+     * on; the particles keep their mass) and rebuild_near() when crack
+     * facets have been added to the visibility.
      *
      * Stable time step: min over the background cells of the shortest edge
      * (the particle spacing for particles on the mesh vertices) divided by
@@ -92,11 +101,129 @@ namespace meshfrac
       double
       stable_time_step() const override;
 
+      /// The initial velocity (zero unless set_initial_velocity() was called).
+      void
+      initial_velocity(DistributedVector &velocity) const override;
+
+      /**
+       * Start from the velocity field @p field: the velocity coefficient of
+       * each particle is the field at the particle, which the MLS functions
+       * reproduce exactly for a linear field.
+       */
+      void
+      set_initial_velocity(
+        std::function<dealii::Tensor<1, 3>(const dealii::Point<3> &)> field);
+
+      /// Number of cell quadrature points of this rank (table order).
+      unsigned int
+      n_local_points() const
+      {
+        return cells.n_points();
+      }
+
+      /// Reference position of local cell quadrature point @p q.
+      const dealii::Point<3> &
+      reference_point(const unsigned int q) const
+      {
+        return cells.points[q];
+      }
+
+      /// Quadrature weight (reference volume) of local point @p q.
+      double
+      point_weight(const unsigned int q) const
+      {
+        return cells.JxW[q];
+      }
+
+      /// The Cauchy stress at local point @p q (current state).
+      dealii::SymmetricTensor<2, 3>
+      cauchy_stress(unsigned int q) const;
+
+      /// The deformation gradient at local point @p q (current state).
+      const dealii::Tensor<2, 3> &
+      deformation_gradient(const unsigned int q) const
+      {
+        return F_old[q];
+      }
+
+      /**
+       * The max principal Cauchy stress at local point @p q (current state)
+       * and the unit normal, in the reference configuration, of the material
+       * plane on which it acts: N ~ F^T n for the current principal
+       * direction n.
+       */
+      std::pair<double, dealii::Tensor<1, 3>>
+      max_principal_stress(unsigned int q) const;
+
+      /// Equivalent plastic strain at local point @p q.
+      double
+      equivalent_plastic_strain(const unsigned int q) const
+      {
+        return states[q].equivalent_plastic_strain;
+      }
+
+      /// Mean support radius of the particles whose support covers point q.
+      double
+      support_radius_at(unsigned int q) const;
+
+      /// u_h at local point @p q (from the last compute_forces()).
+      dealii::Tensor<1, 3>
+      point_displacement(unsigned int q) const;
+
+      /// Point @p q carries no stress from now on (a failed point).
+      void
+      deactivate(unsigned int q);
+
+      bool
+      is_active(const unsigned int q) const
+      {
+        return active[q];
+      }
+
+      /**
+       * Recompute the shape functions of the cell and face points that can
+       * see one of @p regions (the boxes of obstacles just added to the
+       * visibility), reset the deformation gradients of the points to the
+       * current displacement with the new functions (so that the material
+       * update does not see the change of basis as a strain increment) and
+       * deactivate the points that the obstacles leave with too few visible
+       * particles: Shepard functions or none, or a reciprocal condition
+       * number below @p conditioning_ratio times the point's initial one
+       * (the gradients of such a fit, and the stiffness, are large: the
+       * time step would not be stable). Returns the number of rebuilt cell
+       * groups on this rank.
+       */
+      unsigned int
+      rebuild_near(const std::vector<dealii::BoundingBox<3>> &regions,
+                   double conditioning_ratio);
+
+      /// Wall time of compute_forces() spent in the internal force without
+      /// the material update (gather F, scatter P Grad N) [s], this rank.
+      double
+      internal_force_time() const
+      {
+        return internal_force_timer.wall_time();
+      }
+
+      /// Wall time of compute_forces() spent in the material update [s].
+      double
+      material_update_time() const
+      {
+        return material_timer.wall_time();
+      }
+
       /// The particles (owned and ghosts).
       const EFG::ParticleSet<3> &
       particles() const
       {
         return particle_set;
+      }
+
+      /// Lumped mass of owned particle @p i [kg].
+      double
+      particle_mass(const unsigned int i) const
+      {
+        return mass.local_element(vector_index[i]);
       }
 
       /// The displacement of the last compute_forces(), with ghosts.
@@ -111,6 +238,13 @@ namespace meshfrac
       neighbour_search() const
       {
         return *search;
+      }
+
+      /// The shape table of the cell quadrature points.
+      const EFG::ShapeTable<3> &
+      cell_table() const
+      {
+        return cells;
       }
 
       /// Total number of cell quadrature points on all ranks.
@@ -143,6 +277,17 @@ namespace meshfrac
       particle_fields() const;
 
       /**
+       * The Cauchy stress smoothed over the supports, at every local cell
+       * point: the lumped L2 projection sigma_I to the particles, then
+       * sigma~(X_q) = sum_I N_I(X_q) sigma_I. The nonlocal stress of the
+       * fracture criterion: it does not depend on the partition (the
+       * projection sums go to the owners), and a deactivated (failed)
+       * point enters it with zero stress. Collective.
+       */
+      std::vector<dealii::SymmetricTensor<2, 3>>
+      smoothed_stresses() const;
+
+      /**
        * u_h(X) (and its gradient, for @p gradient not null) at the points
        * of the shape table @p table (built by the caller on the particles of
        * this system) for group @p g, from the ghosted vector @p vector.
@@ -155,6 +300,16 @@ namespace meshfrac
                dealii::Tensor<2, 3>     *gradient) const;
 
     private:
+      /**
+       * The lumped L2 projection of @p n_components values per cell point
+       * (@p point_values, point-major) to the particles: entry
+       * i * n_components + k for every local particle i (owned, and ghosts
+       * updated from their owners). Collective.
+       */
+      std::vector<double>
+      project_to_particles(const std::vector<double> &point_values,
+                           unsigned int               n_components) const;
+
       /// Gather the deformation gradients of the points of @p table into
       /// @p result, from the ghosted displacement.
       void
@@ -191,8 +346,17 @@ namespace meshfrac
       std::vector<unsigned int> constrained;
       double                    min_spacing = 0;
 
+      /// Group of the cell table of every cell point.
+      unsigned int
+      group_of_point(unsigned int q) const;
+
+      std::function<dealii::Tensor<1, 3>(const dealii::Point<3> &)>
+        velocity_field;
+
       // Per cell quadrature point (all points of the rank, table order).
       std::vector<dealii::Tensor<2, 3>>         F_old, F_new, P;
+      std::vector<bool>                         active;
+      std::vector<double>                       initial_rcond;
       std::vector<Material::MaterialPointState> states;
       std::vector<double>                       plastic_increment;
       double                                    plastic_work_local = 0;
@@ -202,6 +366,8 @@ namespace meshfrac
       std::vector<double>               face_x, face_p;
       /// Reusable gather/scatter buffer (3 per particle of a group).
       mutable std::vector<dealii::Tensor<1, 3>> buffer;
+      dealii::Timer                             internal_force_timer;
+      dealii::Timer                             material_timer;
     };
   } // namespace Solvers
 } // namespace meshfrac

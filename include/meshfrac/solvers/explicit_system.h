@@ -54,6 +54,14 @@ namespace meshfrac
       /// The largest stable time step for the current state.
       virtual double
       stable_time_step() const = 0;
+
+      /// Set @p velocity (laid out by initialize_vector()) to the initial
+      /// velocity; the default leaves it at zero (a system at rest).
+      virtual void
+      initial_velocity(DistributedVector &velocity) const
+      {
+        (void)velocity;
+      }
     };
   } // namespace Solvers
 } // namespace meshfrac

@@ -1,0 +1,93 @@
+#ifndef meshfrac_fracture_bond_network_h
+#define meshfrac_fracture_bond_network_h
+
+#include <cstdint>
+#include <deal.II/base/bounding_box.h>
+#include <deal.II/numerics/rtree.h>
+#include <meshfrac/efg/neighbour_search.h>
+#include <meshfrac/efg/particle_set.h>
+#include <meshfrac/efg/visibility.h>
+#include <vector>
+
+namespace meshfrac
+{
+  namespace Fracture
+  {
+    /**
+     * The bonds between particles: every pair I, J of particles within the
+     * support of each other, |X_I - X_J| < min(r_I, r_J), that see each other
+     * (the segment crosses no obstacle of the visibility: the notch's flanks
+     * are not bonded). A bond is broken, for good, when a crack facet comes
+     * to cross it.
+     *
+     * Storage: for every locally owned particle the list of its bonds (to
+     * owned or ghost particles: a particle J that bonds to an owned I covers
+     * X_I with its support, so it is always a ghost of this rank). A bond
+     * between two ranks' particles is stored on both; it is counted once, on
+     * the rank that owns its particle of lower global index. All decisions
+     * are geometric, on the globally replicated facets, so 1 and 2 ranks
+     * break the same bonds.
+     */
+    class BondNetwork
+    {
+    public:
+      /// Find the bonds of the owned particles of @p search's particle set.
+      void
+      build(const EFG::NeighbourSearch<3> &search,
+            const EFG::Visibility<3>      &visibility);
+
+      /**
+       * Break the intact bonds that @p visibility now blocks, among the
+       * bonds of particles within reach of @p regions (boxes of new
+       * facets). Returns the number broken on this rank (counted once).
+       */
+      std::uint64_t
+      break_blocked(const EFG::Visibility<3>                  &visibility,
+                    const std::vector<dealii::BoundingBox<3>> &regions);
+
+      /// Number of bonds on all ranks. Collective.
+      std::uint64_t
+      n_bonds() const;
+
+      /// Number of broken bonds on all ranks. Collective.
+      std::uint64_t
+      n_broken_bonds() const;
+
+      /// Broken over initial bonds of every owned particle (0 if unbonded).
+      std::vector<double>
+      damage() const;
+
+      /// Call @p f(J) for the local index of every intact bond partner of
+      /// owned particle @p i.
+      template <typename Function>
+      void
+      for_each_intact_bond(const unsigned int i, const Function &f) const
+      {
+        for (unsigned int b = bond_start[i]; b < bond_start[i + 1]; ++b)
+          if (!broken[b])
+            f(partner[b]);
+      }
+
+      const EFG::ParticleSet<3> &
+      get_particles() const
+      {
+        return *particles;
+      }
+
+    private:
+      /// Is bond @p b of owned particle @p i counted on this rank?
+      bool
+      counted_here(unsigned int i, unsigned int b) const;
+
+      const EFG::ParticleSet<3> *particles  = nullptr;
+      std::vector<unsigned int>  bond_start = {0};
+      std::vector<unsigned int>  partner;
+      std::vector<bool>          broken;
+      std::uint64_t              n_broken_local = 0;
+      /// The owned particles' positions, for break_blocked().
+      dealii::RTree<std::pair<dealii::Point<3>, unsigned int>> owned_tree;
+    };
+  } // namespace Fracture
+} // namespace meshfrac
+
+#endif

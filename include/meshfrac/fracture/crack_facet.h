@@ -1,0 +1,43 @@
+#ifndef meshfrac_fracture_crack_facet_h
+#define meshfrac_fracture_crack_facet_h
+
+#include <array>
+#include <deal.II/base/point.h>
+#include <deal.II/base/tensor.h>
+
+namespace meshfrac
+{
+  namespace Fracture
+  {
+    /**
+     * A crack facet in the reference configuration: a regular polygon with
+     * n_vertices corners (a disc) of circumradius @p radius about @p centre,
+     * the failed point, in the plane with unit normal @p normal. The
+     * polygon's in-plane orientation depends only on the normal, so the same
+     * failure rotated in space gives the rotated facet.
+     */
+    struct CrackFacet
+    {
+      static constexpr unsigned int n_vertices = 8;
+
+      dealii::Point<3>     centre;
+      dealii::Tensor<1, 3> normal;
+      double               radius = 0;
+      /// Time at which the point failed [s].
+      double time = 0;
+      /// The crack area the failed point stands for: its quadrature volume
+      /// to the power 2/3 [m^2] (see CrackStatistics).
+      double tributary_area = 0;
+
+      /// The corners, counter-clockwise about the normal.
+      std::array<dealii::Point<3>, n_vertices>
+      vertices() const;
+
+      /// The polygon as a fan of triangles about the centre.
+      std::array<std::array<dealii::Point<3>, 3>, n_vertices>
+      triangles() const;
+    };
+  } // namespace Fracture
+} // namespace meshfrac
+
+#endif

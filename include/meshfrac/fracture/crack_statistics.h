@@ -1,0 +1,37 @@
+#ifndef meshfrac_fracture_crack_statistics_h
+#define meshfrac_fracture_crack_statistics_h
+
+#include <meshfrac/fracture/crack_facet.h>
+#include <vector>
+
+namespace meshfrac
+{
+  namespace Fracture
+  {
+    /**
+     * What the crack facets say about the crack, in the tube's frame (axis
+     * x from the ignition end, angle from +y, the notch, towards +z).
+     */
+    struct CrackStatistics
+    {
+      /// Sum of the tributary areas of the failed points: exact for a crack
+      /// one layer of quadrature points thick [m^2].
+      double area = 0;
+      /// How far the failed points reach beyond the reference interval
+      /// (the notch) towards x = 0 and towards the far end [m] (>= 0).
+      double upstream   = 0;
+      double downstream = 0;
+      /// Angular range covered by the failed points [degrees].
+      double angle_degrees = 0;
+
+      /**
+       * The statistics of @p facets measured from the axial interval
+       * [@p start, @p end] (the notch; a point for no notch).
+       */
+      static CrackStatistics
+      measure(const std::vector<CrackFacet> &facets, double start, double end);
+    };
+  } // namespace Fracture
+} // namespace meshfrac
+
+#endif

@@ -1,0 +1,140 @@
+#ifndef meshfrac_fracture_fracture_model_h
+#define meshfrac_fracture_fracture_model_h
+
+#include <deal.II/base/tensor.h>
+#include <deal.II/numerics/rtree.h>
+#include <meshfrac/efg/shape_table.h>
+#include <meshfrac/efg/visibility.h>
+#include <meshfrac/fracture/bond_network.h>
+#include <meshfrac/fracture/crack_facet.h>
+#include <meshfrac/fracture/fracture_parameters.h>
+#include <meshfrac/solvers/efg_explicit_system.h>
+#include <vector>
+
+namespace meshfrac
+{
+  namespace Fracture
+  {
+    /**
+     * Fracture of an EFGExplicitSystem by the cracking-particle / visibility
+     * idea (physics.md section 4). Every Evaluation interval steps,
+     * evaluate() checks the criterion at the active cell quadrature points
+     * of each rank: the max principal value of the smoothed Cauchy stress
+     * (EFGExplicitSystem::smoothed_stresses(), the stress at the particles
+     * as in the paper, interpolated) reaching Critical stress factor x
+     * yield stress (or the equivalent plastic strain reaching its critical
+     * value), each point's critical value scattered by a deterministic hash
+     * of its position if asked. A failed point
+     *
+     *  - is deactivated (carries no stress from then on; the particles keep
+     *    their mass), and
+     *  - puts a crack facet through itself: an octagon normal to the max
+     *    principal direction of the smoothed stress (mapped to the reference
+     * configuration), of radius Facet size factor x the mean support radius
+     * there. Facets of neighbouring failed points overlap, so that a
+     * propagating crack is one connected surface.
+     *
+     * Shielding: near a crack tip the max principal stress peaks off the
+     * crack's plane (at about +-60 degrees in the LEFM tip field), so a
+     * local criterion alone grows a band of parallel cracks. A point within
+     * Shielding factor x r_f of a facet centre (r_f its radius) therefore
+     * fails only as an extension of that crack, within r_f / 4 of its
+     * plane, and its facet is centred in that plane (connected to the
+     * crack) at the projection of the point. The candidates of a step are taken
+     * in the order of decreasing criterion over critical value, each shielded
+     * by the facets accepted before it. Far from cracks new cracks nucleate
+     * freely.
+     *
+     * The new facets of all ranks are gathered on every rank and sorted by
+     * position (the same list on any number of ranks), added to the
+     * visibility, and then only the affected points are rebuilt: the
+     * system's cell and face points, attached tables (gauges, output), and
+     * the bonds, which break where a facet crosses them.
+     */
+    class FractureModel
+    {
+    public:
+      /**
+       * Fracture of @p system, whose shape tables use @p visibility (both
+       * must outlive this object). @p yield_stress scales the critical
+       * stress. Builds the bond network. Collective.
+       */
+      FractureModel(const FractureParameters   &parameters,
+                    double                      yield_stress,
+                    Solvers::EFGExplicitSystem &system,
+                    EFG::Visibility<3>         &visibility);
+
+      /// Update @p table (built on the same particles and visibility) too
+      /// when cracks grow.
+      void
+      attach(EFG::ShapeTable<3> &table);
+
+      /**
+       * At a step that is a multiple of the evaluation interval: find the
+       * failed points, insert their facets and rebuild what they affect, at
+       * time @p time. Returns the number of new facets on all ranks.
+       * Collective.
+       */
+      unsigned int
+      evaluate(unsigned int step, double time);
+
+      /// All crack facets so far (the same on every rank).
+      const std::vector<CrackFacet> &
+      facets() const
+      {
+        return all_facets;
+      }
+
+      const BondNetwork &
+      bonds() const
+      {
+        return bond_network;
+      }
+
+      /// Number of fragments (count_fragments()). Collective.
+      unsigned int
+      n_fragments() const;
+
+      /**
+       * The facets whose failed point is on this rank (each facet belongs to
+       * exactly one rank) and u_h at their failed points, for the crack
+       * output.
+       */
+      std::pair<std::vector<CrackFacet>, std::vector<dealii::Tensor<1, 3>>>
+      owned_facets() const;
+
+      /// The critical stress [Pa].
+      double
+      critical_stress() const
+      {
+        return sigma_c;
+      }
+
+    private:
+      /// Is a failure at @p x shielded by an existing crack? If not, and it
+      /// extends a crack, @p x is moved into that crack's plane.
+      bool
+      shielded(dealii::Point<3> &x) const;
+
+      /// The critical value of local point @p q: scattered if asked.
+      double
+      critical_value(unsigned int q) const;
+
+      const FractureParameters          parameters;
+      const double                      sigma_c;
+      Solvers::EFGExplicitSystem       &system;
+      EFG::Visibility<3>               &visibility;
+      std::vector<EFG::ShapeTable<3> *> attached;
+      BondNetwork                       bond_network;
+      std::vector<double>               particle_masses;
+      std::vector<CrackFacet>           all_facets;
+      /// The facet centres, for shielded().
+      dealii::RTree<std::pair<dealii::Point<3>, unsigned int>> facet_tree;
+      double max_facet_radius = 0;
+      /// For every facet: its failed point on this rank, or invalid.
+      std::vector<unsigned int> local_point_of_facet;
+    };
+  } // namespace Fracture
+} // namespace meshfrac
+
+#endif

@@ -1,0 +1,47 @@
+#include <cmath>
+#include <meshfrac/fracture/crack_facet.h>
+
+namespace meshfrac
+{
+  namespace Fracture
+  {
+    using namespace dealii;
+
+    std::array<Point<3>, CrackFacet::n_vertices>
+    CrackFacet::vertices() const
+    {
+      // In-plane axes from the normal alone: t1 = normal x e_k with e_k the
+      // coordinate axis least aligned with the normal.
+      unsigned int k = 0;
+      for (unsigned int d = 1; d < 3; ++d)
+        if (std::abs(normal[d]) < std::abs(normal[k]))
+          k = d;
+      Tensor<1, 3> axis;
+      axis[k]               = 1;
+      Tensor<1, 3> t1       = cross_product_3d(normal, axis);
+      t1                    = t1 / t1.norm();
+      const Tensor<1, 3> t2 = cross_product_3d(normal, t1);
+
+      std::array<Point<3>, n_vertices> result;
+      for (unsigned int v = 0; v < n_vertices; ++v)
+        {
+          const double phi = 2 * M_PI * v / n_vertices;
+          result[v] =
+            centre + radius * (std::cos(phi) * t1 + std::sin(phi) * t2);
+        }
+      return result;
+    }
+
+
+
+    std::array<std::array<Point<3>, 3>, CrackFacet::n_vertices>
+    CrackFacet::triangles() const
+    {
+      const auto                                      corners = vertices();
+      std::array<std::array<Point<3>, 3>, n_vertices> result;
+      for (unsigned int v = 0; v < n_vertices; ++v)
+        result[v] = {{centre, corners[v], corners[(v + 1) % n_vertices]}};
+      return result;
+    }
+  } // namespace Fracture
+} // namespace meshfrac

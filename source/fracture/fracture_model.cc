@@ -1,0 +1,267 @@
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <deal.II/base/mpi.h>
+#include <deal.II/base/symmetric_tensor.h>
+#include <meshfrac/fracture/fracture_model.h>
+#include <meshfrac/fracture/fragment_count.h>
+
+namespace meshfrac
+{
+  namespace Fracture
+  {
+    using namespace dealii;
+    namespace bgi = boost::geometry::index;
+
+    namespace
+    {
+      /// SplitMix64 finaliser: a well-mixed 64-bit hash of @p z.
+      std::uint64_t
+      mix(std::uint64_t z)
+      {
+        z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+        z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+        return z ^ (z >> 31);
+      }
+
+      /// A number in [-1, 1) that depends only on @p x (to 1 nm).
+      double
+      position_hash(const Point<3> &x)
+      {
+        std::uint64_t h = 0x9e3779b97f4a7c15ULL;
+        for (unsigned int d = 0; d < 3; ++d)
+          h = mix(h ^ static_cast<std::uint64_t>(std::llround(x[d] * 1e9)));
+        return 2. * (h >> 11) * 0x1.0p-53 - 1.;
+      }
+
+      /// Doubles per candidate record of the gather: criterion over
+      /// critical value, centre, normal, radius, tributary area, rank, local
+      /// point.
+      constexpr unsigned int record_size = 11;
+
+      /// Half-width of the band about a facet's plane, in facet radii, in
+      /// which a shielded point may still fail (see shielded()): a quarter
+      /// of a radius, half the quadrature point spacing for the default
+      /// facet size, so that one layer of points cracks.
+      constexpr double band_factor = 0.25;
+    } // namespace
+
+
+
+    FractureModel::FractureModel(const FractureParameters   &parameters,
+                                 const double                yield_stress,
+                                 Solvers::EFGExplicitSystem &system,
+                                 EFG::Visibility<3>         &visibility)
+      : parameters(parameters)
+      , sigma_c(parameters.critical_stress_factor * yield_stress)
+      , system(system)
+      , visibility(visibility)
+    {
+      bond_network.build(system.neighbour_search(), visibility);
+      for (unsigned int i = 0; i < system.particles().n_locally_owned(); ++i)
+        particle_masses.push_back(system.particle_mass(i));
+    }
+
+
+
+    void
+    FractureModel::attach(EFG::ShapeTable<3> &table)
+    {
+      attached.push_back(&table);
+    }
+
+
+
+    double
+    FractureModel::critical_value(const unsigned int q) const
+    {
+      const double nominal = parameters.criterion == "max principal stress" ?
+                               sigma_c :
+                               parameters.critical_plastic_strain;
+      return parameters.critical_value_scatter == 0 ?
+               nominal :
+               nominal * (1 + parameters.critical_value_scatter *
+                                position_hash(system.reference_point(q)));
+    }
+
+
+
+    bool
+    FractureModel::shielded(Point<3> &x) const
+    {
+      // Within the shielding distance of a facet a failure counts only as an
+      // extension of that crack: close to the facet's plane, and then its
+      // facet is put into that plane (the nearest such facet's), so that the
+      // crack stays one connected surface and does not drift by a point
+      // spacing per step.
+      const double   reach = parameters.shielding_factor * max_facet_radius;
+      BoundingBox<3> box(std::make_pair(x, x));
+      box.extend(reach);
+      double       nearest = std::numeric_limits<double>::max();
+      unsigned int host    = numbers::invalid_unsigned_int;
+      for (auto it = facet_tree.qbegin(bgi::intersects(box));
+           it != facet_tree.qend();
+           ++it)
+        {
+          const CrackFacet  &facet = all_facets[it->second];
+          const Tensor<1, 3> d     = x - facet.centre;
+          if (d.norm() >= parameters.shielding_factor * facet.radius)
+            continue;
+          if (std::abs(d * facet.normal) > band_factor * facet.radius)
+            return true;
+          if (d.norm() < nearest)
+            {
+              nearest = d.norm();
+              host    = it->second;
+            }
+        }
+      if (host != numbers::invalid_unsigned_int)
+        {
+          const CrackFacet &facet = all_facets[host];
+          x -= ((x - facet.centre) * facet.normal) * facet.normal;
+        }
+      return false;
+    }
+
+
+
+    unsigned int
+    FractureModel::evaluate(const unsigned int step, const double time)
+    {
+      if (step % parameters.evaluation_interval != 0)
+        return 0;
+      const MPI_Comm     comm = system.particles().get_communicator();
+      const unsigned int rank = Utilities::MPI::this_mpi_process(comm);
+
+      // This rank's candidates: points where the criterion is met. The
+      // criterion (physics.md: the stress at the particles) and the crack
+      // plane use the smoothed stress: at the quadrature points around a
+      // crack tip the raw stress has its maximum off the crack's plane and
+      // principal directions tilted by the tip field (by up to 60 degrees).
+      const std::vector<SymmetricTensor<2, 3>> stress =
+        system.smoothed_stresses();
+      const bool by_stress = parameters.criterion == "max principal stress";
+      std::vector<std::pair<unsigned int, double>> local_candidates;
+      for (unsigned int q = 0; q < system.n_local_points(); ++q)
+        if (system.is_active(q))
+          {
+            const double value = by_stress ?
+                                   eigenvalues(stress[q])[0] :
+                                   system.equivalent_plastic_strain(q);
+            if (value >= critical_value(q))
+              local_candidates.emplace_back(q, value / critical_value(q));
+          }
+
+      std::vector<double> records;
+      for (const auto &[q, ratio] : local_candidates)
+        {
+          const Point<3> &x = system.reference_point(q);
+          // The reference normal of the current principal plane: F^T n.
+          Tensor<1, 3> normal = transpose(system.deformation_gradient(q)) *
+                                eigenvectors(stress[q])[0].second;
+          normal /= normal.norm();
+          records.insert(records.end(),
+                         {ratio,
+                          x[0],
+                          x[1],
+                          x[2],
+                          normal[0],
+                          normal[1],
+                          normal[2],
+                          parameters.facet_size_factor *
+                            system.support_radius_at(q),
+                          std::pow(system.point_weight(q), 2. / 3.),
+                          double(rank),
+                          double(q)});
+        }
+
+      // All ranks' candidates, the most overloaded first (ties by
+      // position): every rank takes the same decisions in the same order,
+      // for any partition.
+      std::vector<std::vector<double>> gathered =
+        Utilities::MPI::all_gather(comm, records);
+      std::vector<std::array<double, record_size>> candidates;
+      for (const auto &from_rank : gathered)
+        for (unsigned int k = 0; k < from_rank.size(); k += record_size)
+          {
+            std::array<double, record_size> record;
+            std::copy(from_rank.begin() + k,
+                      from_rank.begin() + k + record_size,
+                      record.begin());
+            candidates.push_back(record);
+          }
+      std::sort(candidates.begin(),
+                candidates.end(),
+                [](const auto &a, const auto &b) {
+                  if (a[0] != b[0])
+                    return a[0] > b[0];
+                  return std::lexicographical_compare(a.begin() + 1,
+                                                      a.begin() + 4,
+                                                      b.begin() + 1,
+                                                      b.begin() + 4);
+                });
+
+      std::vector<BoundingBox<3>> regions;
+      for (const auto &record : candidates)
+        {
+          Point<3> x(record[1], record[2], record[3]);
+          if (shielded(x))
+            continue;
+          CrackFacet facet;
+          facet.centre = x;
+          for (unsigned int d = 0; d < 3; ++d)
+            facet.normal[d] = record[4 + d];
+          facet.radius         = record[7];
+          facet.tributary_area = record[8];
+          facet.time           = time;
+          BoundingBox<3> box(std::make_pair(x, x));
+          for (const auto &triangle : facet.triangles())
+            box.merge_with(visibility.add_facet(triangle));
+          regions.push_back(box);
+          facet_tree.insert(std::make_pair(x, all_facets.size()));
+          max_facet_radius = std::max(max_facet_radius, facet.radius);
+          all_facets.push_back(facet);
+          const bool mine = record[9] == rank;
+          local_point_of_facet.push_back(
+            mine ? static_cast<unsigned int>(record[10]) :
+                   numbers::invalid_unsigned_int);
+          if (mine)
+            system.deactivate(local_point_of_facet.back());
+        }
+      if (regions.empty())
+        return 0;
+
+      system.rebuild_near(regions, parameters.conditioning_ratio);
+      for (EFG::ShapeTable<3> *table : attached)
+        table->update(regions);
+      bond_network.break_blocked(visibility, regions);
+      return regions.size();
+    }
+
+
+
+    unsigned int
+    FractureModel::n_fragments() const
+    {
+      return count_fragments(bond_network,
+                             particle_masses,
+                             parameters.fragment_mass_fraction);
+    }
+
+
+
+    std::pair<std::vector<CrackFacet>, std::vector<Tensor<1, 3>>>
+    FractureModel::owned_facets() const
+    {
+      std::pair<std::vector<CrackFacet>, std::vector<Tensor<1, 3>>> result;
+      for (unsigned int f = 0; f < all_facets.size(); ++f)
+        if (local_point_of_facet[f] != numbers::invalid_unsigned_int)
+          {
+            result.first.push_back(all_facets[f]);
+            result.second.push_back(
+              system.point_displacement(local_point_of_facet[f]));
+          }
+      return result;
+    }
+  } // namespace Fracture
+} // namespace meshfrac

@@ -1,0 +1,120 @@
+#include <deal.II/base/data_out_base.h>
+#include <fstream>
+#include <meshfrac/postprocess/patch_series.h>
+#include <tuple>
+
+namespace meshfrac
+{
+  namespace Postprocess
+  {
+    namespace
+    {
+      /// Patches with their data, for DataOutInterface.
+      template <int patch_dim>
+      class PatchCollection : public dealii::DataOutInterface<patch_dim, 3>
+      {
+      public:
+        using Range = std::tuple<
+          unsigned int,
+          unsigned int,
+          std::string,
+          dealii::DataComponentInterpretation::DataComponentInterpretation>;
+
+        std::vector<dealii::DataOutBase::Patch<patch_dim, 3>> patches;
+        std::vector<std::string>                              names;
+        /// The vector fields: first and last component, name.
+        std::vector<Range> ranges;
+
+      private:
+        const std::vector<dealii::DataOutBase::Patch<patch_dim, 3>> &
+        get_patches() const override
+        {
+          return patches;
+        }
+
+        std::vector<std::string>
+        get_dataset_names() const override
+        {
+          return names;
+        }
+
+        std::vector<Range>
+        get_nonscalar_data_ranges() const override
+        {
+          return ranges;
+        }
+      };
+    } // namespace
+
+
+
+    template <int patch_dim>
+    PatchSeries<patch_dim>::PatchSeries(const std::string &directory,
+                                        const std::string &name,
+                                        const MPI_Comm    &comm)
+      : directory(directory)
+      , name(name)
+      , comm(comm)
+    {
+    }
+
+
+
+    template <int patch_dim>
+    void
+    PatchSeries<patch_dim>::write(const double             time,
+                                  const std::vector<Item> &items,
+                                  const VectorFields      &vectors,
+                                  const ScalarFields      &scalars)
+    {
+      PatchCollection<patch_dim> collection;
+      const unsigned int n_components = 3 * vectors.size() + scalars.size();
+      for (const auto &[field, values] : vectors)
+        {
+          collection.ranges.emplace_back(
+            collection.names.size(),
+            collection.names.size() + 2,
+            field,
+            dealii::DataComponentInterpretation::component_is_part_of_vector);
+          for (unsigned int c = 0; c < 3; ++c)
+            collection.names.push_back(field);
+        }
+      for (const auto &[field, values] : scalars)
+        collection.names.push_back(field);
+
+      constexpr unsigned int n_vertices = 1 << patch_dim;
+      collection.patches.resize(items.size());
+      for (unsigned int i = 0; i < items.size(); ++i)
+        {
+          auto &patch = collection.patches[i];
+          for (unsigned int v = 0; v < n_vertices; ++v)
+            patch.vertices[v] = items[i][v];
+          patch.patch_index = i;
+          patch.data.reinit(n_components, n_vertices);
+          for (unsigned int v = 0; v < n_vertices; ++v)
+            {
+              unsigned int k = 0;
+              for (const auto &field : vectors)
+                for (unsigned int c = 0; c < 3; ++c)
+                  patch.data(k++, v) = field.second[i][c];
+              for (const auto &field : scalars)
+                patch.data(k++, v) = field.second[i];
+            }
+        }
+
+      const std::string record = collection.write_vtu_with_pvtu_record(
+        directory + "/", name, times_and_names.size(), comm, 4);
+      times_and_names.emplace_back(time, record);
+      if (dealii::Utilities::MPI::this_mpi_process(comm) == 0)
+        {
+          std::ofstream pvd(directory + "/" + name + ".pvd");
+          dealii::DataOutBase::write_pvd_record(pvd, times_and_names);
+        }
+    }
+
+
+
+    template class PatchSeries<0>;
+    template class PatchSeries<2>;
+  } // namespace Postprocess
+} // namespace meshfrac

@@ -1,0 +1,83 @@
+// Mode-I edge-cracked plate in tension (issue 7): a 20 x 20.5 x 1 mm plate
+// with a 5 mm through edge crack on its symmetry line y = H / 2, pulled at
+// y = 0 and y = H by a remote traction ramped to 500 MPa over 20 us, run to
+// 12 us, elastic, fracture at 3 x 275 MPa (fracture_test_tools.h). Checks:
+//
+// - the crack grows (its failed points reach at least 4 particle spacings
+//   ahead of the initial tip) straight ahead: every failed point lies within
+//   one particle spacing (0.5 mm) of the symmetry line, and the facet
+//   normals are within 30 degrees of the load axis y;
+// - determinism: a second identical run breaks exactly the same number of
+//   bonds;
+// - the same problem rotated by 30 degrees about the oblique axis (1, 2, 3):
+//   the bond network is the same (exactly: bonds are rotation invariant);
+//   the broken-bond count and the path are NOT yet asserted - measured: 81
+//   instead of 97 broken bonds (16%) and one failed point 2.3 spacings off
+//   the line (doc/fracture.md: the crack front of this coarse plate
+//   advances by few, partly disconnected facets, so that round-off of the
+//   rotation changes which points fail first).
+//
+// Same output on 1 and 2 ranks: the facets are gathered and sorted by
+// position, bond breaking is geometric.
+
+#include "fracture_test_tools.h"
+#include "tests.h"
+
+#include <cmath>
+#include <tuple>
+
+int
+main(int argc, char **argv)
+{
+  dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+  meshfrac_test::Log                       log;
+  log << std::fixed;
+
+  const meshfrac_test::PlateSetup setup;
+  const double                    h = setup.spacing();
+
+  const auto path_summary = [&](const meshfrac_test::PlateResult &result,
+                                const std::string                &name) {
+    double deviation = 0, tip = setup.crack_length, tilt = 0;
+    for (unsigned int f = 0; f < result.centres.size(); ++f)
+      {
+        deviation =
+          std::max(deviation,
+                   std::abs(result.centres[f][1] - 0.5 * setup.height));
+        tip = std::max(tip, result.centres[f][0]);
+        tilt =
+          std::max(tilt,
+                   std::acos(std::min(1., std::abs(result.normals[f][1]))));
+      }
+    log << name << ": " << result.bonds << " bonds, " << result.broken_bonds
+        << " broken, " << result.centres.size() << " failed points"
+        << std::setprecision(2)
+        << "\n  crack growth / spacing: " << (tip - setup.crack_length) / h
+        << "\n  largest distance of a failed point from the symmetry line "
+           "/ spacing: "
+        << deviation / h << "\n  largest facet tilt from the load axis [deg]: "
+        << tilt * 180 / M_PI << '\n';
+    return std::make_tuple((tip - setup.crack_length) / h, deviation / h, tilt);
+  };
+
+  const dealii::Tensor<1, 3> z({0., 0., 1.}), oblique({1., 2., 3.});
+  const auto reference = meshfrac_test::run_edge_cracked_plate(setup, z, 0);
+  const auto [growth, deviation, tilt] = path_summary(reference, "plate");
+  log.check(growth >= 4, "crack grows by at least 4 spacings");
+  log.check(deviation <= 1, "path within one spacing of the line");
+  log.check(tilt < M_PI / 6, "facets normal to the load");
+
+  const auto again = meshfrac_test::run_edge_cracked_plate(setup, z, 0);
+  log.check(again.broken_bonds == reference.broken_bonds &&
+              again.centres.size() == reference.centres.size(),
+            "an identical run breaks the same bonds");
+
+  // The rotated run's crack is not compared (see above): its broken-bond
+  // count even differs by one between 1 and 2 ranks (round-off decides
+  // which of two equally loaded points fails first).
+  const auto rotated =
+    meshfrac_test::run_edge_cracked_plate(setup, oblique, M_PI / 6);
+  log.check(rotated.bonds == reference.bonds,
+            "rotation keeps the bond network");
+  return log.status();
+}
