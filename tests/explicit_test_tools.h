@@ -6,6 +6,7 @@
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/parameter_handler.h>
+#include <cmath>
 #include <fstream>
 #include <meshfrac/core/parameters.h>
 #include <meshfrac/core/simulation.h>
@@ -51,6 +52,20 @@ namespace meshfrac_test
     parameters.parse(prm);
     meshfrac::Simulation(prm, parameters).run();
     MPI_Barrier(MPI_COMM_WORLD);
+  }
+
+  /**
+   * Period of the breathing (n = 0) mode of the tube of
+   * tube_section_input() (elastic Al: E = 69 GPa, rho = 2719, nu = 0.33; mean
+   * radius R = 20.205 mm) with fixed ends: 2 pi R / sqrt(E / (rho (1 -
+   * nu^2))) = 23.8 us (verification.md, "Elastic tube (dynamic)").
+   */
+  inline double
+  axially_fixed_breathing_period()
+  {
+    const double E = 69e9, rho = 2719, nu = 0.33;
+    const double R = 0.5 * 0.0413 - 0.5 * 0.00089;
+    return 2 * M_PI * R / std::sqrt(E / (rho * (1 - nu * nu)));
   }
 
   /**
