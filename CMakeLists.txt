@@ -64,3 +64,9 @@ endforeach()
 
 enable_testing()
 add_subdirectory(tests)
+
+option(MESHFRAC_BENCHMARKS
+  "Build the benchmark programs in benchmarks/ (not part of ctest)" OFF)
+if(MESHFRAC_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()
