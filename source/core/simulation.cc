@@ -18,6 +18,7 @@
 #include <meshfrac/geometry/tube_closed_form.h>
 #include <meshfrac/postprocess/mesh_output.h>
 #include <meshfrac/solvers/efg_explicit_solver.h>
+#include <meshfrac/solvers/efg_static.h>
 
 namespace meshfrac
 {
@@ -55,8 +56,13 @@ namespace meshfrac
     const auto &solver = parameters.solver;
     require_input(solver.method != "Mindlin shell",
                   "Solver/Method = Mindlin shell is not available yet");
-    require_input(solver.analysis != "static",
-                  "Solver/Analysis = static is not available yet");
+    require_input(solver.analysis != "static" ||
+                    parameters.material.model == "elastic",
+                  "Solver/Analysis = static is linear elastic: Material/Model "
+                  "= " +
+                    parameters.material.model +
+                    " is not available with it (set Material/Model = "
+                    "elastic)");
   }
 
 
@@ -99,10 +105,14 @@ namespace meshfrac
 
     if (!parameters.solver.mesh_only())
       {
-        // Method = EFG, Analysis = explicit dynamics (check_availability).
+        // Method = EFG (check_availability).
         JsonSummary summary;
-        Solvers::run_efg_explicit_dynamics(
-          parameters, triangulation, directory.string(), summary, std::cout);
+        if (parameters.solver.analysis == "static")
+          Solvers::run_efg_static(
+            parameters, triangulation, directory.string(), summary, std::cout);
+        else
+          Solvers::run_efg_explicit_dynamics(
+            parameters, triangulation, directory.string(), summary, std::cout);
         summary.set("exact_material_volume", exact_volume);
         summary.set("total_wall_time_s", timer.wall_time());
         run_on_root(comm, [&]() {

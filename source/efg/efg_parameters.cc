@@ -58,13 +58,24 @@ namespace meshfrac
           "100",
           Double(),
           "Dimensionless parameter beta of the symmetric Nitsche method for "
-          "prescribed displacements: the penalty is beta E / h with h the "
-          "diameter of the background cell of the boundary face.");
+          "prescribed displacements: the penalty is beta E / h with h = "
+          "volume / face area of the background cell of the boundary face "
+          "(its extent normal to the face).");
         prm.declare_entry("Solver tolerance",
                           "1e-10",
                           Double(),
                           "Relative residual at which CG (AMG preconditioned) "
-                          "stops in a static analysis.");
+                          "stops in a static analysis; a solve (CG or direct) "
+                          "that ends above it stops the run with an error.");
+        prm.declare_entry(
+          "Direct solver limit",
+          "30000",
+          Integer(0),
+          "A static analysis with at most this many unknowns (3 per "
+          "particle) is solved by a sparse direct factorisation (MUMPS, "
+          "else KLU), a larger one by CG with Trilinos ML. The wide EFG "
+          "stencils of a thin wall make ML coarsen poorly: CG then needs "
+          "hundreds of iterations or more.");
       }
       prm.leave_subsection();
     }
@@ -84,6 +95,7 @@ namespace meshfrac
         visibility              = prm.get_bool("Visibility");
         nitsche_penalty         = prm.get_double("Nitsche penalty");
         solver_tolerance        = prm.get_double("Solver tolerance");
+        direct_solver_limit     = prm.get_integer("Direct solver limit");
       }
       prm.leave_subsection();
       validate();

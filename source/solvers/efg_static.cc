@@ -1,16 +1,28 @@
+#include <Amesos.h>
 #include <Eigen/Eigenvalues>
 #include <Eigen/QR>
 #include <Epetra_MultiVector.h>
 #include <Teuchos_ParameterList.hpp>
 #include <deal.II/base/geometry_info.h>
+#include <deal.II/base/timer.h>
 #include <deal.II/fe/mapping_q1.h>
 #include <deal.II/lac/full_matrix.h>
 #include <deal.II/lac/solver_control.h>
 #include <deal.II/lac/trilinos_precondition.h>
 #include <deal.II/lac/trilinos_solver.h>
 #include <deal.II/lac/trilinos_sparsity_pattern.h>
+#include <iomanip>
+#include <meshfrac/core/parameter_file.h>
 #include <meshfrac/efg/efg_values.h>
+#include <meshfrac/geometry/boundary_ids.h>
+#include <meshfrac/loading/pressure_history.h>
+#include <meshfrac/material/material_point_state.h>
+#include <meshfrac/postprocess/csv_writer.h>
+#include <meshfrac/postprocess/particle_output.h>
+#include <meshfrac/solvers/efg_explicit_solver.h>
 #include <meshfrac/solvers/efg_static.h>
+#include <sstream>
+#include <stdexcept>
 
 namespace meshfrac
 {
@@ -173,6 +185,10 @@ namespace meshfrac
                                                           false);
                 }
           }
+      // Every owned row holds its diagonal, also that of a particle that no
+      // point sees (decouple_unseen_particles()).
+      for (const auto dof : particle_set.locally_owned_dofs())
+        sparsity.add(dof, dof);
       sparsity.compress();
       matrix.reinit(sparsity);
 
@@ -243,9 +259,14 @@ namespace meshfrac
                   continue;
                 face_values.reinit(cell, f);
                 start(face_values);
-                const double penalty = parameters.nitsche_penalty *
-                                       youngs_modulus /
-                                       cell->minimum_vertex_distance();
+                // h = |K| / |F|, the cell's extent normal to the face, from
+                // the trace inequality |v|_F^2 <= C |F| / |K| |v|_K^2 (the
+                // shortest edge of a thin-wall cell, the thickness, would
+                // make the penalty on an end face too stiff by the aspect
+                // ratio and the matrix needlessly ill-conditioned).
+                const double penalty =
+                  parameters.nitsche_penalty * youngs_modulus *
+                  cell->face(f)->measure() / cell->measure();
                 for (unsigned int q = 0; q < face_values.n_quadrature_points();
                      ++q)
                   {
@@ -305,6 +326,36 @@ namespace meshfrac
           }
       matrix.compress(VectorOperation::add);
       rhs.compress(VectorOperation::add);
+    }
+
+
+
+    unsigned int
+    EFGStaticSolver::decouple_unseen_particles()
+    {
+      const MPI_Comm            comm = particle_set.get_communicator();
+      std::vector<unsigned int> unseen;
+      double                    diagonal_sum = 0;
+      for (unsigned int i = 0; i < particle_set.n_locally_owned(); ++i)
+        {
+          const double diagonal = matrix.diag_element(particle_set.dof(i, 0));
+          if (diagonal == 0)
+            unseen.push_back(i);
+          diagonal_sum += diagonal;
+        }
+      const unsigned int n_unseen =
+        Utilities::MPI::sum<unsigned int>(unseen.size(), comm);
+      if (n_unseen == 0)
+        return 0;
+      const double mean_diagonal = Utilities::MPI::sum(diagonal_sum, comm) /
+                                   (particle_set.n_global() - n_unseen);
+      for (const unsigned int i : unseen)
+        for (unsigned int d = 0; d < dim; ++d)
+          matrix.set(particle_set.dof(i, d),
+                     particle_set.dof(i, d),
+                     mean_diagonal);
+      matrix.compress(VectorOperation::insert);
+      return n_unseen;
     }
 
 
@@ -448,6 +499,122 @@ namespace meshfrac
 
 
 
+    void
+    EFGStaticSolver::initialize_amg(
+      TrilinosWrappers::PreconditionAMG &amg) const
+    {
+      // Smoothed aggregation on 3x3 particle blocks ("PDE equations"; ML
+      // would otherwise aggregate single components) with all six
+      // rigid-body modes as near-null space (ML's default from
+      // constant_modes would give the translations only). The EFG stencils
+      // are wide (a few hundred couplings per row), so the aggregates are
+      // large and the coarse space poor: the symmetric Gauss-Seidel smoother
+      // needs 3-4 times fewer CG iterations than Chebyshev on the thin tube.
+      TrilinosWrappers::PreconditionAMG::AdditionalData amg_data;
+      amg_data.elliptic      = true;
+      amg_data.smoother_type = "symmetric Gauss-Seidel";
+      Teuchos::ParameterList              amg_list;
+      std::unique_ptr<Epetra_MultiVector> no_constant_modes;
+      amg_data.set_parameters(amg_list, no_constant_modes, matrix);
+      Epetra_MultiVector rigid_modes(matrix.trilinos_matrix().DomainMap(),
+                                     n_rigid);
+      const auto [centre, length] = cloud_frame();
+      for (unsigned int k = 0; k < n_rigid; ++k)
+        for (unsigned int i = 0; i < particle_set.n_locally_owned(); ++i)
+          {
+            const Tensor<1, dim> r =
+              rigid_field(k, particle_set.position(i), centre, length);
+            for (unsigned int d = 0; d < dim; ++d)
+              rigid_modes[k][dim * i + d] = r[d];
+          }
+      amg_list.set("PDE equations", dim);
+      amg_list.set("null space: type", "pre-computed");
+      amg_list.set("null space: dimension", static_cast<int>(n_rigid));
+      amg_list.set("null space: vectors", rigid_modes.Values());
+      amg.initialize(matrix, amg_list);
+    }
+
+
+
+    void
+    EFGStaticSolver::solve_linear_system(
+      const TrilinosWrappers::MPI::Vector &rhs,
+      TrilinosWrappers::MPI::Vector       &solution,
+      EFGStaticReport                     &report) const
+    {
+      const double norm = rhs.l2_norm();
+      std::string  stopped_early;
+      if (norm == 0)
+        {
+          report.solver = "none (zero load)";
+          return;
+        }
+      if (rhs.size() <= parameters.direct_solver_limit)
+        {
+          // MUMPS (multifrontal) is several times faster than KLU on the
+          // wide EFG stencils; KLU is always there.
+          const std::string type =
+            Amesos().Query("Amesos_Mumps") ? "Amesos_Mumps" : "Amesos_Klu";
+          SolverControl                  unused;
+          TrilinosWrappers::SolverDirect direct(
+            unused,
+            TrilinosWrappers::SolverDirect::AdditionalData(false, type));
+          direct.solve(matrix, solution, rhs);
+          report.solver     = "direct (" + type + ")";
+          report.iterations = 1;
+        }
+      else
+        {
+          TrilinosWrappers::PreconditionAMG amg;
+          initialize_amg(amg);
+          SolverControl control(std::max<unsigned int>(1000, rhs.size() / 10),
+                                parameters.solver_tolerance * norm);
+          TrilinosWrappers::SolverCG cg(control);
+          // A solve that stops early (iteration limit, AztecOO's loss of
+          // precision) is reported by the residual check below.
+          try
+            {
+              cg.solve(matrix, solution, rhs, amg);
+            }
+          catch (const SolverControl::NoConvergence &)
+            {
+            }
+          catch (const ExcMessage &e)
+            {
+              // AztecOO's breakdown or loss of precision.
+              std::ostringstream reason;
+              e.print_info(reason);
+              stopped_early = " (" + collapse_whitespace(reason.str()) + ")";
+            }
+          report.solver     = "CG + ML AMG";
+          report.iterations = stopped_early.empty() ? control.last_step() : 0;
+        }
+
+      TrilinosWrappers::MPI::Vector residual(rhs);
+      matrix.vmult(residual, solution);
+      residual.sadd(-1., 1., rhs);
+      report.relative_residual = residual.l2_norm() / norm;
+      if (!(report.relative_residual <= parameters.solver_tolerance))
+        {
+          std::ostringstream message;
+          message << "the static EFG solver (" << report.solver
+                  << ") did not converge: relative residual "
+                  << std::setprecision(3) << report.relative_residual
+                  << (stopped_early.empty() ?
+                        " after " + std::to_string(report.iterations) +
+                          " iterations" :
+                        stopped_early)
+                  << ", above EFG/Solver tolerance = "
+                  << parameters.solver_tolerance << " (" << rhs.size()
+                  << " unknowns; EFG/Direct solver limit = "
+                  << parameters.direct_solver_limit
+                  << " selects the direct solver up to that size)";
+          throw std::runtime_error(message.str());
+        }
+    }
+
+
+
     EFGStaticReport
     EFGStaticSolver::solve()
     {
@@ -472,6 +639,7 @@ namespace meshfrac
       TrilinosWrappers::MPI::Vector rhs(particle_set.locally_owned_dofs(),
                                         comm);
       assemble(rhs);
+      report.n_unseen_particles = decouple_unseen_particles();
 
       // Equilibrate the load, then honour the fixed components.
       const double load      = rhs.l2_norm();
@@ -488,47 +656,9 @@ namespace meshfrac
           rhs[line.index] = 0;
       rhs.compress(VectorOperation::insert);
 
-      // AMG with all six rigid-body modes as near-null space (ML's default
-      // from constant_modes would give the translations only).
-      TrilinosWrappers::PreconditionAMG::AdditionalData amg_data;
-      amg_data.elliptic = true;
-      amg_data.constant_modes.assign(
-        dim, std::vector<bool>(dim * particle_set.n_locally_owned()));
-      for (unsigned int d = 0; d < dim; ++d)
-        for (unsigned int i = 0; i < dim * particle_set.n_locally_owned(); ++i)
-          amg_data.constant_modes[d][i] = (i % dim == d);
-      Teuchos::ParameterList              amg_list;
-      std::unique_ptr<Epetra_MultiVector> translations;
-      amg_data.set_parameters(amg_list, translations, matrix);
-      Epetra_MultiVector rigid_modes(matrix.trilinos_matrix().DomainMap(),
-                                     n_rigid);
-      const auto [centre, length] = cloud_frame();
-      for (unsigned int k = 0; k < n_rigid; ++k)
-        for (unsigned int i = 0; i < particle_set.n_locally_owned(); ++i)
-          {
-            const Tensor<1, dim> r =
-              rigid_field(k, particle_set.position(i), centre, length);
-            for (unsigned int d = 0; d < dim; ++d)
-              rigid_modes[k][dim * i + d] = r[d];
-          }
-      amg_list.set("null space: type", "pre-computed");
-      amg_list.set("null space: dimension", static_cast<int>(n_rigid));
-      amg_list.set("null space: vectors", rigid_modes.Values());
-      TrilinosWrappers::PreconditionAMG amg;
-      amg.initialize(matrix, amg_list);
-
       TrilinosWrappers::MPI::Vector solution(particle_set.locally_owned_dofs(),
                                              comm);
-      SolverControl control(std::max<unsigned int>(1000, rhs.size() / 10),
-                            parameters.solver_tolerance * rhs.l2_norm());
-      if (rhs.l2_norm() > 0)
-        {
-          TrilinosWrappers::SolverCG cg(control);
-          cg.solve(matrix, solution, rhs, amg);
-        }
-      report.cg_iterations = control.last_step();
-      report.relative_residual =
-        rhs.l2_norm() > 0 ? control.last_value() / rhs.l2_norm() : 0.;
+      solve_linear_system(rhs, solution, report);
       constraints.distribute(solution);
       for (const auto &mode : modes)
         solution.add(-(solution * mode), mode);
@@ -538,7 +668,9 @@ namespace meshfrac
                               comm);
       ghosted_solution = solution;
 
-      report.n_particles = particle_set.n_global();
+      report.n_particles     = particle_set.n_global();
+      report.material_volume = Utilities::MPI::sum(
+        std::accumulate(cells.JxW.begin(), cells.JxW.end(), 0.), comm);
       report.n_quadrature_points =
         Utilities::MPI::sum<unsigned long long>(cells.n_points(), comm);
       report.average_support =
@@ -689,6 +821,171 @@ namespace meshfrac
       const MPI_Comm comm = particle_set.get_communicator();
       return {std::sqrt(Utilities::MPI::sum(l2, comm)),
               std::sqrt(Utilities::MPI::sum(energy, comm))};
+    }
+
+
+
+    namespace
+    {
+      /**
+       * The true hoop strains ln|F e_theta| of the Output/Gauge points of
+       * @p parameters in the solution of @p solver (same on all ranks).
+       * Collective.
+       */
+      std::vector<double>
+      gauge_hoop_strains(const Parameters      &parameters,
+                         const EFGStaticSolver &solver)
+      {
+        std::vector<Point<dim>>     points;
+        std::vector<Tensor<1, dim>> hoop;
+        for (const auto &gauge : parameters.output.gauge_points)
+          {
+            const auto [point, direction] =
+              gauge_location(parameters.geometry, gauge);
+            points.push_back(point);
+            hoop.push_back(direction);
+          }
+        std::vector<Tensor<1, dim>> u;
+        std::vector<Tensor<2, dim>> grad_u;
+        solver.evaluate(points, u, grad_u);
+        std::vector<double> strains;
+        for (unsigned int k = 0; k < points.size(); ++k)
+          {
+            const Tensor<2, dim> F = unit_symmetric_tensor<dim>() + grad_u[k];
+            strains.push_back(std::log((F * hoop[k]).norm()));
+          }
+        return strains;
+      }
+
+
+
+      /**
+       * Write the particle cloud of @p solver's solution at @p time to
+       * solution.pvd in @p directory: displacement, the stresses of
+       * Grad u_h at the particles and the trivial fields of a static elastic
+       * state at @p temperature (see run_efg_static()). Collective.
+       */
+      void
+      write_static_solution(const EFGStaticSolver &solver,
+                            const double           time,
+                            const double           temperature,
+                            const std::string     &directory)
+      {
+        const auto             &particles = solver.particles();
+        std::vector<Point<dim>> positions;
+        for (unsigned int i = 0; i < particles.n_locally_owned(); ++i)
+          positions.push_back(particles.position(i));
+        std::vector<Tensor<1, dim>> u;
+        std::vector<Tensor<2, dim>> grad_u;
+        solver.evaluate_local(positions, u, grad_u);
+        const unsigned int  n = positions.size();
+        std::vector<double> von_mises(n), max_principal(n);
+        for (unsigned int i = 0; i < n; ++i)
+          {
+            const SymmetricTensor<2, dim> sigma = solver.stress(grad_u[i]);
+            von_mises[i]     = Material::von_mises_stress(sigma);
+            max_principal[i] = eigenvalues(sigma)[0];
+          }
+        Postprocess::ParticleOutput writer(directory,
+                                           "solution",
+                                           particles.get_communicator());
+        writer.write(time,
+                     positions,
+                     {{"displacement", u},
+                      {"velocity", std::vector<Tensor<1, dim>>(n)}},
+                     {{"effective_stress", von_mises},
+                      {"max_principal_stress", max_principal},
+                      {"equivalent_plastic_strain", std::vector<double>(n)},
+                      {"temperature", std::vector<double>(n, temperature)},
+                      {"damage", std::vector<double>(n)}});
+      }
+    } // namespace
+
+
+
+    void
+    run_efg_static(const Parameters                              &parameters,
+                   const parallel::distributed::Triangulation<3> &triangulation,
+                   const std::string                             &directory,
+                   JsonSummary                                   &summary,
+                   std::ostream                                  &out)
+    {
+      const MPI_Comm comm     = triangulation.get_communicator();
+      const bool     root     = Utilities::MPI::this_mpi_process(comm) == 0;
+      const auto    &geometry = parameters.geometry;
+      const auto    &material = parameters.material;
+      const double   time     = parameters.solver.end_time;
+
+      EFGStaticSolver solver(triangulation,
+                             parameters.efg,
+                             material.youngs_modulus,
+                             material.poissons_ratio);
+      EFG::add_notch_slot(geometry, solver.visibility());
+
+      const std::shared_ptr<const Loading::PressureHistory> pressure =
+        Loading::create_pressure_history(parameters.loading,
+                                         geometry.tube_length,
+                                         time);
+      solver.add_traction(Geometry::BoundaryIds::inner_surface,
+                          [pressure, time](const Point<dim>     &x,
+                                           const Tensor<1, dim> &normal) {
+                            return -pressure->pressure(x[0], time) * normal;
+                          });
+      if (parameters.boundary_conditions.axial_constraint == "fixed ends")
+        for (const auto end : {Geometry::BoundaryIds::ignition_end,
+                               Geometry::BoundaryIds::far_end})
+          solver.add_dirichlet(end,
+                               {{true, false, false}},
+                               [](const Point<dim> &) {
+                                 return Tensor<1, dim>();
+                               });
+
+      Timer                 timer(comm, true);
+      const EFGStaticReport report = solver.solve();
+      timer.stop();
+      const double wall = timer.wall_time();
+      if (root)
+        out << "meshfrac: static EFG: " << report.n_particles << " particles, "
+            << report.n_quadrature_points << " quadrature points, "
+            << report.solver << ": " << report.iterations
+            << " iterations, relative residual " << std::setprecision(3)
+            << report.relative_residual << ", " << report.n_free_rigid_modes
+            << " free rigid modes removed, " << wall << " s\n";
+
+      std::vector<std::string> columns = {"time"};
+      for (const auto &gauge : parameters.output.gauge_points)
+        columns.push_back(gauge.name);
+      std::vector<double> row = {time};
+      for (const double strain : gauge_hoop_strains(parameters, solver))
+        row.push_back(strain);
+      Postprocess::CsvWriter(directory + "/gauges.csv", columns, comm)
+        .add_row(row);
+      write_static_solution(solver,
+                            time,
+                            material.initial_temperature,
+                            directory);
+
+      summary.set("analysis", "static");
+      summary.set("n_mpi_ranks", Utilities::MPI::n_mpi_processes(comm));
+      summary.set("n_particles", static_cast<std::int64_t>(report.n_particles));
+      summary.set("n_quadrature_points",
+                  static_cast<std::int64_t>(report.n_quadrature_points));
+      summary.set("n_cells",
+                  static_cast<std::int64_t>(
+                    triangulation.n_global_active_cells()));
+      summary.set("material_volume", report.material_volume);
+      summary.set("solver", report.solver);
+      summary.set("solver_iterations", report.iterations);
+      summary.set("relative_residual", report.relative_residual);
+      summary.set("n_free_rigid_modes", report.n_free_rigid_modes);
+      summary.set("load_imbalance", report.load_imbalance);
+      summary.set("n_unseen_particles", report.n_unseen_particles);
+      summary.set("steps", static_cast<std::int64_t>(1));
+      summary.set("broken_bonds", static_cast<std::int64_t>(0));
+      summary.set("fragments", static_cast<std::int64_t>(0));
+      summary.set("wall_time_s", wall);
+      summary.set("particle_steps_per_second",
+                  wall > 0 ? double(report.n_particles) / wall : 0.);
     }
   } // namespace Solvers
 } // namespace meshfrac

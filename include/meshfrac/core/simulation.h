@@ -9,7 +9,9 @@ namespace meshfrac
   /**
    * One meshfrac run, following the data flow of doc/architecture: the
    * parameters build the notched tube with gmsh, deal.II reads it as the
-   * background mesh, the explicit EFG solver (End time > 0) advances it, and
+   * background mesh, the explicit EFG solver advances it to the End time (or
+   * the static EFG solver finds the equilibrium under the load at the End
+   * time; End time = 0 stops after the mesh), and
    * the output directory receives the mesh, the summary and the parameters as
    * used. Collective over MPI_COMM_WORLD.
    */

@@ -37,6 +37,8 @@ namespace meshfrac
       double nitsche_penalty = 100;
       /// Relative residual at which the static CG solver stops.
       double solver_tolerance = 1e-10;
+      /// Up to this many unknowns the static solver factorises (direct).
+      unsigned int direct_solver_limit = 30000;
 
       /// Declare subsection EFG in @p prm.
       static void

@@ -7,16 +7,21 @@
 #include <deal.II/base/tensor.h>
 #include <deal.II/distributed/tria.h>
 #include <deal.II/lac/affine_constraints.h>
+#include <deal.II/lac/trilinos_precondition.h>
 #include <deal.II/lac/trilinos_sparse_matrix.h>
 #include <deal.II/lac/trilinos_vector.h>
 #include <functional>
 #include <memory>
+#include <meshfrac/core/json_summary.h>
+#include <meshfrac/core/parameters.h>
 #include <meshfrac/efg/efg_parameters.h>
 #include <meshfrac/efg/efg_values.h>
 #include <meshfrac/efg/neighbour_search.h>
 #include <meshfrac/efg/particle_set.h>
 #include <meshfrac/efg/shape_table.h>
 #include <meshfrac/efg/visibility.h>
+#include <ostream>
+#include <string>
 #include <vector>
 
 namespace meshfrac
@@ -26,15 +31,26 @@ namespace meshfrac
     /// What a static EFG solve did.
     struct EFGStaticReport
     {
-      unsigned int cg_iterations = 0;
-      /// Final residual relative to the right-hand side.
+      /// "CG + ML AMG" or "direct (Amesos KLU)".
+      std::string solver;
+      /// Iterations of CG (1 for the direct solver).
+      unsigned int iterations = 0;
+      /// Final residual |f - K u| / |f| (f the equilibrated load).
       double relative_residual = 0;
       /// Rigid-body modes left free by the boundary conditions (0..6).
       unsigned int n_free_rigid_modes = 0;
+      /**
+       * Particles that no quadrature point sees (inside a void, e.g. a
+       * notch slot that the mesh does not cut out): they carry no stiffness
+       * and are held at zero.
+       */
+      unsigned int n_unseen_particles = 0;
       /// |part of the load vector along free rigid modes| / |load vector|.
       double             load_imbalance      = 0;
       unsigned long long n_particles         = 0;
       unsigned long long n_quadrature_points = 0;
+      /// Sum of the cell quadrature weights JxW.
+      double material_volume = 0;
       /// Average number of particles in a cell quadrature point's support.
       double average_support            = 0;
       double bytes_per_quadrature_point = 0;
@@ -53,14 +69,17 @@ namespace meshfrac
      * Static linear elasticity (isotropic, small strain) with the EFG
      * method on a background mesh: MLS shape functions from the EFG layer,
      * stiffness in a Trilinos sparse matrix over the particle degrees of
-     * freedom, CG preconditioned by AMG (Trilinos ML, the translations as
-     * near-null space).
+     * freedom, solved directly (MUMPS) up to EFG/Direct solver limit
+     * unknowns, else by CG preconditioned by AMG (Trilinos ML, the six
+     * rigid-body modes as near-null space); a solve that ends above
+     * EFG/Solver tolerance throws.
      *
      * Boundary conditions on boundary ids of the background mesh:
      * - prescribed displacement components by the symmetric Nitsche method
      *   (consistent, hence optimal convergence although the MLS functions
      *   are not interpolating), penalty beta E / h with beta = EFG/Nitsche
-     *   penalty and h the shortest edge of the face's cell;
+     *   penalty and h = |cell| / |face| the extent of the face's cell
+     *   normal to it;
      * - tractions t(x, n) (a pressure p is t = -p n).
      *
      * Rigid-body modes that the prescribed components leave free (the null
@@ -102,6 +121,12 @@ namespace meshfrac
 
       EFG::ParticleSet<dim> &
       particles()
+      {
+        return particle_set;
+      }
+
+      const EFG::ParticleSet<dim> &
+      particles() const
       {
         return particle_set;
       }
@@ -195,6 +220,34 @@ namespace meshfrac
                   dealii::Tensor<1, dim>    &u,
                   dealii::Tensor<2, dim>    &grad_u) const;
 
+      /**
+       * Give every particle that no quadrature point sees a diagonal entry
+       * (the mean diagonal), so that the matrix stays regular and ML's
+       * parallel maps have a column for each owned unknown (Aztec aborts
+       * with "AZ_extract_comm_info: Received elements must be stored after
+       * all local elements" otherwise); their coefficients come out zero and
+       * do not affect u_h anywhere. Returns their number on all ranks.
+       * Collective.
+       */
+      unsigned int
+      decouple_unseen_particles();
+
+      /**
+       * Solve K u = @p rhs: with the direct solver (Amesos MUMPS, or KLU)
+       * up to EFG/Direct solver limit unknowns, otherwise with CG
+       * preconditioned by initialize_amg(). Fills the solver entries of
+       * @p report; throws a one-line std::runtime_error if the relative
+       * residual |rhs - K u| / |rhs| exceeds EFG/Solver tolerance.
+       */
+      void
+      solve_linear_system(const dealii::TrilinosWrappers::MPI::Vector &rhs,
+                          dealii::TrilinosWrappers::MPI::Vector       &solution,
+                          EFGStaticReport &report) const;
+
+      /// Trilinos ML for the matrix, set up for elasticity on particles.
+      void
+      initialize_amg(dealii::TrilinosWrappers::PreconditionAMG &amg) const;
+
       /// Centre and diagonal of the bounding box of all particles.
       std::pair<dealii::Point<dim>, double>
       cloud_frame() const;
@@ -223,6 +276,38 @@ namespace meshfrac
       dealii::TrilinosWrappers::SparseMatrix matrix;
       dealii::TrilinosWrappers::MPI::Vector  ghosted_solution;
     };
+
+    /**
+     * The static linear EFG analysis of the tube (Solver/Method = EFG,
+     * Analysis = static, End time > 0) on the background mesh
+     * @p triangulation: linear elasticity with Material/Young's modulus and
+     * Poisson's ratio under the wall pressure of the Loading model at the
+     * End time, applied as a dead load on the inner surface (for a constant
+     * pressure reached over the Ramp time: its value then); the notch slot
+     * is a void for the visibility criterion; Axial constraint = fixed ends
+     * prescribes u_x = 0 on both ends (Nitsche), free leaves the rigid modes
+     * to EFGStaticSolver. Writes to @p directory
+     *
+     *  - gauges.csv: time (the End time) and, in one row, the true hoop
+     *    strain ln|F e_theta| with F = I + Grad u_h at the point of
+     *    gauge_location() of every Output/Gauge points entry;
+     *  - solution.pvd with one .pvtu/.vtu point cloud of the particles (at
+     *    their reference positions): displacement u_h(X_I), the von Mises
+     *    and max principal stress of Grad u_h(X_I), and the fields of the
+     *    explicit output that a static elastic solution has trivially
+     *    (velocity, equivalent plastic strain, damage: 0; temperature: the
+     *    initial temperature);
+     *
+     * and fills @p summary with the contract keys and the solver's report
+     * (iterations, residual, free rigid modes). Collective.
+     */
+    void
+    run_efg_static(
+      const Parameters                                      &parameters,
+      const dealii::parallel::distributed::Triangulation<3> &triangulation,
+      const std::string                                     &directory,
+      JsonSummary                                           &summary,
+      std::ostream                                          &out);
   } // namespace Solvers
 } // namespace meshfrac
 
