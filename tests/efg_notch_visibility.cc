@@ -1,6 +1,7 @@
 // Visibility at a machined slot. A plate [0,4] x [0,2] x [0,0.2] (cells
-// 0.1) with a through slot x in [1.95, 2.05], y in [1, 2] (width 0.1, half
-// the support radius 0.2) is pulled by u_x = delta at x = 4 with u_x = 0 at
+// 0.1) with a through slot x in [1.9, 2], y in [1, 2] (one column of cells
+// removed: width 0.1, half the support radius 0.2; the void of the
+// visibility is the same box) is pulled by u_x = delta at x = 4 with u_x = 0 at
 // x = 0 (Nitsche on the x component only: translations in y, z and the
 // rotation about x are free and removed).
 //
@@ -15,9 +16,17 @@
 // Without visibility the MLS functions of the particles on one flank reach
 // the quadrature points of the cells on the other flank (the slot is half a
 // support radius wide): the fit glues the flanks and stiffens the plate
-// across the slot. Observed: the mouth opening drops from 1.05 delta to
-// 0.58 delta. The test requires the opening without visibility to be at
-// least 30% smaller than with it (and prints the flank traction of both).
+// across the slot. Observed: the mouth opening drops from 1.09 delta to
+// 0.13 delta, the flank traction rises to 4.5 times the nominal stress. The
+// test requires the opening without visibility to be at least 30% smaller
+// than with it (and prints the flank traction of both).
+//
+// 1 and 2 ranks give the same numbers. (With the void half a cell beside
+// the slot, as this test once had it, the particles of one flank lay inside
+// the void and no point saw them: their rows were empty, which Trilinos'
+// Aztec rejects on 2 ranks - "AZ_extract_comm_info: Received elements must
+// be stored after all local elements"; the solver now gives such particles
+// a diagonal and counts them, and the test checks that there are none.)
 
 #include "tests.h"
 
@@ -34,14 +43,14 @@ using namespace meshfrac;
 
 namespace
 {
-  constexpr double L = 4, H = 2, T = 0.2, x_left = 1.95, x_right = 2.05,
-                   y_tip = 1;
+  constexpr double L = 4, H = 2, T = 0.2, x_left = 1.9, x_right = 2, y_tip = 1;
   constexpr double E = 1, nu = 0.3, delta = 1e-3;
 
   struct Measures
   {
-    double opening;
-    double flank_traction;
+    double       opening;
+    double       flank_traction;
+    unsigned int unseen_particles;
   };
 
   Measures
@@ -61,7 +70,7 @@ namespace
     solver.add_dirichlet(1, {{true, false, false}}, [](const Point<3> &) {
       return Tensor<1, 3>({delta, 0., 0.});
     });
-    solver.solve();
+    const auto report = solver.solve();
 
     // Mouth: the flank points at y = H; flanks at mid-depth of the slot.
     const std::vector<Point<3>> points = {
@@ -77,7 +86,8 @@ namespace
     return {(u[1][0] - u[0][0]) / delta,
             std::max((solver.stress(grad_u[2]) * n).norm(),
                      (solver.stress(grad_u[3]) * n).norm()) /
-              nominal};
+              nominal,
+            report.n_unseen_particles};
   }
 } // namespace
 
@@ -117,6 +127,10 @@ main(int argc, char **argv)
       << "without visibility: mouth opening / delta " << without.opening
       << ", flank traction / nominal stress " << without.flank_traction << '\n'
       << std::setprecision(8);
+  // The void is the slot the mesh cuts out: every particle is seen (a void
+  // reaching into the material would hide the particles inside it).
+  log.check(with.unseen_particles == 0 && without.unseen_particles == 0,
+            "every particle seen by a quadrature point");
   log.check(with.opening > 0.5, "with visibility the slot opens");
   log.check(with.flank_traction < 0.1,
             "with visibility the flanks are traction free");

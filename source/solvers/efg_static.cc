@@ -758,6 +758,15 @@ namespace meshfrac
               }
       MPI_Allreduce(
         MPI_IN_PLACE, owner.data(), owner.size(), MPI_UNSIGNED, MPI_MIN, comm);
+      for (unsigned int p = 0; p < points.size(); ++p)
+        if (owner[p] == numbers::invalid_unsigned_int)
+          {
+            std::ostringstream message;
+            message << "the evaluation point (" << points[p]
+                    << ") of the static EFG solution lies in no cell of the "
+                       "mesh";
+            throw std::runtime_error(message.str());
+          }
       std::vector<Point<dim>> mine;
       for (unsigned int p = 0; p < points.size(); ++p)
         if (owner[p] == my_rank)

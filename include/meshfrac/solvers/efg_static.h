@@ -182,7 +182,8 @@ namespace meshfrac
       /**
        * u_h and Grad u_h at arbitrary points of the material, on every rank
        * (each point is evaluated by the lowest rank that owns a cell
-       * containing it; zero for points outside the mesh). Collective.
+       * containing it; a point outside the mesh throws, on all ranks).
+       * Collective.
        */
       void
       evaluate(const std::vector<dealii::Point<dim>> &points,
