@@ -18,7 +18,7 @@
 #include <meshfrac/loading/pressure_history.h>
 #include <meshfrac/material/material_point_state.h>
 #include <meshfrac/postprocess/csv_writer.h>
-#include <meshfrac/postprocess/particle_output.h>
+#include <meshfrac/postprocess/patch_series.h>
 #include <meshfrac/solvers/efg_explicit_solver.h>
 #include <meshfrac/solvers/efg_static.h>
 #include <sstream>
@@ -882,8 +882,12 @@ namespace meshfrac
       {
         const auto             &particles = solver.particles();
         std::vector<Point<dim>> positions;
+        std::vector<Postprocess::PatchSeries<0>::Item> items;
         for (unsigned int i = 0; i < particles.n_locally_owned(); ++i)
-          positions.push_back(particles.position(i));
+          {
+            positions.push_back(particles.position(i));
+            items.push_back({{particles.position(i)}});
+          }
         std::vector<Tensor<1, dim>> u;
         std::vector<Tensor<2, dim>> grad_u;
         solver.evaluate_local(positions, u, grad_u);
@@ -895,11 +899,11 @@ namespace meshfrac
             von_mises[i]     = Material::von_mises_stress(sigma);
             max_principal[i] = eigenvalues(sigma)[0];
           }
-        Postprocess::ParticleOutput writer(directory,
+        Postprocess::PatchSeries<0> writer(directory,
                                            "solution",
                                            particles.get_communicator());
         writer.write(time,
-                     positions,
+                     items,
                      {{"displacement", u},
                       {"velocity", std::vector<Tensor<1, dim>>(n)}},
                      {{"effective_stress", von_mises},
