@@ -44,6 +44,10 @@ namespace meshfrac
       /// of a radius, half the quadrature point spacing for the default
       /// facet size, so that one layer of points cracks.
       constexpr double band_factor = 0.25;
+
+      /// Below this fraction of the critical value in every raw stress the
+      /// smoothed stress is not computed (see evaluate()).
+      constexpr double smoothing_margin = 0.8;
     } // namespace
 
 
@@ -138,9 +142,24 @@ namespace meshfrac
       // plane use the smoothed stress: at the quadrature points around a
       // crack tip the raw stress has its maximum off the crack's plane and
       // principal directions tilted by the tip field (by up to 60 degrees).
+      const bool by_stress = parameters.criterion == "max principal stress";
+      // The smoothed stress is (nearly: the MLS functions are almost
+      // non-negative) a convex combination of the raw stresses, so its max
+      // principal value cannot reach the critical value while every raw one
+      // stays below smoothing_margin times it: skip the projection then.
+      if (by_stress)
+        {
+          double largest = 0;
+          for (unsigned int q = 0; q < system.n_local_points(); ++q)
+            if (system.is_active(q))
+              largest = std::max(largest,
+                                 eigenvalues(system.cauchy_stress(q))[0] /
+                                   critical_value(q));
+          if (Utilities::MPI::max(largest, comm) < smoothing_margin)
+            return 0;
+        }
       const std::vector<SymmetricTensor<2, 3>> stress =
         system.smoothed_stresses();
-      const bool by_stress = parameters.criterion == "max principal stress";
       std::vector<std::pair<unsigned int, double>> local_candidates;
       for (unsigned int q = 0; q < system.n_local_points(); ++q)
         if (system.is_active(q))
