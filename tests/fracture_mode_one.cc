@@ -8,7 +8,9 @@
 //   one particle spacing (0.5 mm) of the symmetry line, and the facet
 //   normals are within 30 degrees of the load axis y;
 // - determinism: a second identical run breaks exactly the same number of
-//   bonds;
+//   bonds; (printed, not yet asserted: the normal stress at the points next
+//   to the grown crack's faces, which should be small against the remote
+//   traction and is not);
 // - the same problem rotated by 30 degrees about the oblique axis (1, 2, 3):
 //   the bond network is the same (exactly: bonds are rotation invariant);
 //   the broken-bond count and the path are NOT yet asserted - measured: 81
@@ -66,6 +68,12 @@ main(int argc, char **argv)
   log.check(growth >= 4, "crack grows by at least 4 spacings");
   log.check(deviation <= 1, "path within one spacing of the line");
   log.check(tilt < M_PI / 6, "facets normal to the load");
+  // Not asserted yet (doc/fracture.md): the grown crack's faces still carry
+  // about twice the remote traction.
+  log << "points next to the grown crack's faces: " << reference.n_face_points
+      << ", their mean |sigma_nn| / remote traction (not asserted): "
+      << std::setprecision(1)
+      << reference.face_normal_stress / reference.remote_traction << '\n';
 
   const auto again = meshfrac_test::run_edge_cracked_plate(setup, z, 0);
   log.check(again.broken_bonds == reference.broken_bonds &&
