@@ -132,6 +132,20 @@ main(int argc, char **argv)
     "shell_not_available",
     "subsection Solver\n  set Method = Mindlin shell\n  set End time = 0\nend\n",
     "Solver/Method = Mindlin shell is not available yet");
+  check_bad_input(log,
+                  "static_not_elastic",
+                  "subsection Solver\n  set Analysis = static\n"
+                  "  set End time = 1e-3\nend\n"
+                  "subsection Material\n  set Model = Zhou viscoplastic\n"
+                  "end\n",
+                  "Solver/Analysis = static is linear elastic: Material/Model "
+                  "= Zhou viscoplastic is not available with it");
+  check_bad_input(log,
+                  "fracture_scatter",
+                  "subsection Fracture\n  set Critical value scatter = 1.5\n"
+                  "end\n" +
+                    mesh_only,
+                  "Fracture/Critical value scatter = 1.5 must be in [0, 1)");
 
   // A missing file.
   {
