@@ -58,6 +58,9 @@ namespace meshfrac
                                  EFG::Visibility<3>         &visibility)
       : parameters(parameters)
       , sigma_c(parameters.critical_stress_factor * yield_stress)
+      , by_stress(parameters.criterion == "max principal stress")
+      , nominal_critical_value(by_stress ? sigma_c :
+                                           parameters.critical_plastic_strain)
       , system(system)
       , visibility(visibility)
     {
@@ -79,13 +82,11 @@ namespace meshfrac
     double
     FractureModel::critical_value(const unsigned int q) const
     {
-      const double nominal = parameters.criterion == "max principal stress" ?
-                               sigma_c :
-                               parameters.critical_plastic_strain;
       return parameters.critical_value_scatter == 0 ?
-               nominal :
-               nominal * (1 + parameters.critical_value_scatter *
-                                position_hash(system.reference_point(q)));
+               nominal_critical_value :
+               nominal_critical_value *
+                 (1 + parameters.critical_value_scatter *
+                        position_hash(system.reference_point(q)));
     }
 
 
@@ -142,19 +143,25 @@ namespace meshfrac
       // plane use the smoothed stress: at the quadrature points around a
       // crack tip the raw stress has its maximum off the crack's plane and
       // principal directions tilted by the tip field (by up to 60 degrees).
-      const bool by_stress = parameters.criterion == "max principal stress";
       // The smoothed stress is (nearly: the MLS functions are almost
       // non-negative) a convex combination of the raw stresses, so its max
       // principal value cannot reach the critical value while every raw one
       // stays below smoothing_margin times it: skip the projection then.
+      // This check runs every step, so it uses the cheap upper bound
+      // sigma_1 <= tr(sigma) / 3 + sqrt(2/3) |dev(sigma)| instead of an
+      // eigenvalue solve per point.
       if (by_stress)
         {
           double largest = 0;
           for (unsigned int q = 0; q < system.n_local_points(); ++q)
             if (system.is_active(q))
-              largest = std::max(largest,
-                                 eigenvalues(system.cauchy_stress(q))[0] /
-                                   critical_value(q));
+              {
+                const SymmetricTensor<2, 3> sigma = system.cauchy_stress(q);
+                const double                bound =
+                  trace(sigma) / 3 +
+                  std::sqrt(2. / 3.) * deviator(sigma).norm();
+                largest = std::max(largest, bound / critical_value(q));
+              }
           if (Utilities::MPI::max(largest, comm) < smoothing_margin)
             return 0;
         }

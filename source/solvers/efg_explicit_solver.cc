@@ -2,7 +2,6 @@
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/timer.h>
 #include <iomanip>
-#include <limits>
 #include <memory>
 #include <meshfrac/efg/visibility.h>
 #include <meshfrac/fracture/crack_statistics.h>
@@ -14,7 +13,6 @@
 #include <meshfrac/solvers/central_difference.h>
 #include <meshfrac/solvers/efg_explicit_solver.h>
 #include <meshfrac/solvers/efg_explicit_system.h>
-#include <sstream>
 #include <stdexcept>
 
 namespace meshfrac

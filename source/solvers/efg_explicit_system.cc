@@ -224,14 +224,13 @@ namespace meshfrac
       material_timer.stop();
       internal_force_timer.start();
       for (unsigned int q = 0; q < cells.n_points(); ++q)
-        if (!active[q])
+        if (active[q])
+          plastic_work_local += plastic_increment[q] * cells.JxW[q];
+        else
           {
             states[q].kirchhoff_stress = 0;
             P[q]                       = 0;
-            plastic_increment[q]       = 0;
           }
-      for (unsigned int q = 0; q < cells.n_points(); ++q)
-        plastic_work_local += plastic_increment[q] * cells.JxW[q];
       F_old.swap(F_new);
 
       // Scatter per group into the gather buffer (contiguous), then once
@@ -366,13 +365,21 @@ namespace meshfrac
 
 
 
-    unsigned int
-    EFGExplicitSystem::group_of_point(const unsigned int q) const
+    template <typename Function>
+    void
+    EFGExplicitSystem::for_each_entry_of_point(const unsigned int q,
+                                               const Function    &f) const
     {
-      const auto next = std::upper_bound(cells.group_point_start.begin(),
-                                         cells.group_point_start.end(),
-                                         q);
-      return (next - cells.group_point_start.begin()) - 1;
+      // The group of q: the last group starting at or before it.
+      const unsigned int g = std::upper_bound(cells.group_point_start.begin(),
+                                              cells.group_point_start.end(),
+                                              q) -
+                             cells.group_point_start.begin() - 1;
+      const unsigned int *particles =
+        cells.group_particles.data() + cells.group_particle_start[g];
+      for (unsigned int e = cells.entry_start[q]; e < cells.entry_start[q + 1];
+           ++e)
+        f(particles[cells.entry_local[e]], cells.values[e]);
     }
 
 
@@ -385,28 +392,15 @@ namespace meshfrac
 
 
 
-    std::pair<double, Tensor<1, 3>>
-    EFGExplicitSystem::max_principal_stress(const unsigned int q) const
-    {
-      const SymmetricTensor<2, 3> sigma     = cauchy_stress(q);
-      const auto                  principal = eigenvectors(sigma);
-      const Tensor<1, 3>          N = transpose(F_old[q]) * principal[0].second;
-      return {principal[0].first, N / N.norm()};
-    }
-
-
-
     double
     EFGExplicitSystem::support_radius_at(const unsigned int q) const
     {
-      const unsigned int  g = group_of_point(q);
-      const unsigned int *particles =
-        cells.group_particles.data() + cells.group_particle_start[g];
-      double sum = 0;
-      for (unsigned int e = cells.entry_start[q]; e < cells.entry_start[q + 1];
-           ++e)
-        sum += particle_set.support_radius(particles[cells.entry_local[e]]);
-      const unsigned int n = cells.entry_start[q + 1] - cells.entry_start[q];
+      double       sum = 0;
+      unsigned int n   = 0;
+      for_each_entry_of_point(q, [&](const unsigned int i, const double) {
+        sum += particle_set.support_radius(i);
+        ++n;
+      });
       return n > 0 ? sum / n : 0.;
     }
 
@@ -415,17 +409,11 @@ namespace meshfrac
     Tensor<1, 3>
     EFGExplicitSystem::point_displacement(const unsigned int q) const
     {
-      const unsigned int  g = group_of_point(q);
-      const unsigned int *particles =
-        cells.group_particles.data() + cells.group_particle_start[g];
       Tensor<1, 3> u;
-      for (unsigned int e = cells.entry_start[q]; e < cells.entry_start[q + 1];
-           ++e)
-        {
-          const auto base = vector_index[particles[cells.entry_local[e]]];
-          for (unsigned int c = 0; c < 3; ++c)
-            u[c] += cells.values[e] * u_ghosted.local_element(base + c);
-        }
+      for_each_entry_of_point(q, [&](const unsigned int i, const double N) {
+        for (unsigned int c = 0; c < 3; ++c)
+          u[c] += N * u_ghosted.local_element(vector_index[i] + c);
+      });
       return u;
     }
 

@@ -120,8 +120,12 @@ namespace meshfrac
       double
       critical_value(unsigned int q) const;
 
-      const FractureParameters          parameters;
-      const double                      sigma_c;
+      const FractureParameters parameters;
+      const double             sigma_c;
+      /// Criterion = max principal stress (else equivalent plastic strain).
+      const bool by_stress;
+      /// The critical value of the criterion before any scatter.
+      const double                      nominal_critical_value;
       Solvers::EFGExplicitSystem       &system;
       EFG::Visibility<3>               &visibility;
       std::vector<EFG::ShapeTable<3> *> attached;

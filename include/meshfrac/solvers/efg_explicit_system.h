@@ -146,15 +146,6 @@ namespace meshfrac
         return F_old[q];
       }
 
-      /**
-       * The max principal Cauchy stress at local point @p q (current state)
-       * and the unit normal, in the reference configuration, of the material
-       * plane on which it acts: N ~ F^T n for the current principal
-       * direction n.
-       */
-      std::pair<double, dealii::Tensor<1, 3>>
-      max_principal_stress(unsigned int q) const;
-
       /// Equivalent plastic strain at local point @p q.
       double
       equivalent_plastic_strain(const unsigned int q) const
@@ -238,13 +229,6 @@ namespace meshfrac
       neighbour_search() const
       {
         return *search;
-      }
-
-      /// The shape table of the cell quadrature points.
-      const EFG::ShapeTable<3> &
-      cell_table() const
-      {
-        return cells;
       }
 
       /// Total number of cell quadrature points on all ranks.
@@ -346,9 +330,10 @@ namespace meshfrac
       std::vector<unsigned int> constrained;
       double                    min_spacing = 0;
 
-      /// Group of the cell table of every cell point.
-      unsigned int
-      group_of_point(unsigned int q) const;
+      /// Call @p f(local particle, N) for the entries of cell point @p q.
+      template <typename Function>
+      void
+      for_each_entry_of_point(unsigned int q, const Function &f) const;
 
       std::function<dealii::Tensor<1, 3>(const dealii::Point<3> &)>
         velocity_field;
