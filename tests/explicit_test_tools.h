@@ -4,9 +4,9 @@
 // Helpers shared by the explicit-dynamics tests: the short tube section run
 // through Simulation, and reading its CSV output back.
 
+#include <cmath>
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/parameter_handler.h>
-#include <cmath>
 #include <fstream>
 #include <meshfrac/core/parameters.h>
 #include <meshfrac/core/simulation.h>
@@ -73,14 +73,15 @@ namespace meshfrac_test
    * tube (2 mm cells, 2 through the wall), axial constraint @p constraint,
    * a pressure @p pressure reached linearly over @p ramp_time (0: applied
    * suddenly), material model @p model, run to @p end_time, a gauge "mid"
-   * at mid-length.
+   * at mid-length; @p extra (parameter text) is appended.
    */
   inline std::string
   tube_section_input(const double       pressure,
                      const std::string &model,
                      const double       end_time,
                      const std::string &constraint = "fixed ends",
-                     const double       ramp_time  = 0)
+                     const double       ramp_time  = 0,
+                     const std::string &extra      = "")
   {
     std::ostringstream input;
     input << std::setprecision(17) << "set Output directory = result\n"
@@ -98,7 +99,8 @@ namespace meshfrac_test
           << "  set Axial constraint = " << constraint << "\nend\n"
           << "subsection Output\n  set Gauge points = mid:0.005:90\nend\n"
           << "subsection Explicit dynamics\n"
-          << "  set Progress interval = 100\nend\n";
+          << "  set Progress interval = 100\nend\n"
+          << extra;
     return input.str();
   }
 } // namespace meshfrac_test

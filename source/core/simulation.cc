@@ -63,6 +63,12 @@ namespace meshfrac
                     parameters.material.model +
                     " is not available with it (set Material/Model = "
                     "elastic)");
+    require_input(!parameters.fracture.enable ||
+                    parameters.efg.integration == "cell Gauss",
+                  "Fracture/Enable = true needs EFG/Integration = cell Gauss "
+                  "(the crack facets go through failed quadrature points; "
+                  "with Integration = particles they would go through the "
+                  "particles)");
   }
 
 

@@ -32,6 +32,29 @@ namespace meshfrac
                           "Gauss points per direction in every background "
                           "cell and boundary face.");
         prm.declare_entry(
+          "Integration",
+          "cell Gauss",
+          Selection("cell Gauss|particles"),
+          "Where the explicit solver integrates the internal force: at the "
+          "Gauss points of the background cells (Quadrature order per "
+          "direction), or at the particles (stabilised nodal integration: "
+          "one point per particle with its volume as weight, about 5x fewer "
+          "points than 2x2x2 Gauss points for a wall of 2 cells). The "
+          "pressure is integrated on the boundary faces in both cases, and a "
+          "static analysis always uses the cell Gauss points.");
+        prm.declare_entry(
+          "Stabilisation factor",
+          "0.1",
+          Double(0),
+          "Integration = particles: nodal integration alone leaves "
+          "oscillating (non-affine) coefficient patterns that the gradient at "
+          "the particles does not see. Each point adds the energy alpha M V "
+          "sum_J |z_J|^2 / sum_J |X_J - X|^2, z_J = u_J - u_h(X) - Grad u_h "
+          "(X_J - X) the deviation of the coefficients of its support from "
+          "their linear fit, M the P-wave modulus, V the point's volume. It "
+          "vanishes for linear fields (the patch test and rigid motions are "
+          "not affected) and is objective; alpha is this factor.");
+        prm.declare_entry(
           "Conditioning threshold",
           "1e-8",
           Double(0),
@@ -90,6 +113,8 @@ namespace meshfrac
         support_factor          = prm.get_double("Support factor");
         particle_placement      = prm.get("Particle placement");
         quadrature_order        = prm.get_integer("Quadrature order");
+        integration             = prm.get("Integration");
+        stabilisation_factor    = prm.get_double("Stabilisation factor");
         conditioning_threshold  = prm.get_double("Conditioning threshold");
         fallback_support_factor = prm.get_double("Fallback support factor");
         visibility              = prm.get_bool("Visibility");
@@ -120,6 +145,10 @@ namespace meshfrac
       require_input(solver_tolerance > 0 && solver_tolerance < 1,
                     describe_entry("EFG/Solver tolerance", solver_tolerance) +
                       " must lie in (0, 1)");
+      require_input(stabilisation_factor >= 0,
+                    describe_entry("EFG/Stabilisation factor",
+                                   stabilisation_factor) +
+                      " must not be negative");
       require_input(particle_placement == "mesh vertices" ||
                       particle_placement == "cell centres",
                     "EFG/Particle placement = " + particle_placement +

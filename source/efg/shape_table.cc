@@ -100,14 +100,17 @@ namespace meshfrac
 
     template <int dim>
     void
-    ShapeTable<dim>::reinit_points(const std::vector<Point<dim>> &new_points)
+    ShapeTable<dim>::reinit_points(const std::vector<Point<dim>> &new_points,
+                                   const std::vector<double>     &weights)
     {
+      AssertDimension(weights.empty() ? new_points.size() : weights.size(),
+                      new_points.size());
       clear_geometry(new_points.size());
       for (unsigned int i = 0; i < new_points.size(); ++i)
         {
           key_to_group[i] = i;
           points.push_back(new_points[i]);
-          JxW.push_back(1.);
+          JxW.push_back(weights.empty() ? 1. : weights[i]);
           group_point_start.push_back(i + 1);
         }
       finish_geometry();

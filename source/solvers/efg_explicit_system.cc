@@ -54,7 +54,24 @@ namespace meshfrac
       particle_set.build(tria, parameters);
       search = std::make_unique<EFG::NeighbourSearch<3>>(
         particle_set, parameters.fallback_support_factor);
-      cells.reinit_cells(tria, parameters.quadrature_order);
+      if (parameters.integration == "particles")
+        {
+          // Nodal integration: the owned particles with their volumes.
+          std::vector<Point<3>> positions;
+          std::vector<double>   volumes;
+          for (unsigned int i = 0; i < particle_set.n_locally_owned(); ++i)
+            {
+              positions.push_back(particle_set.position(i));
+              volumes.push_back(particle_set.volume(i));
+            }
+          cells.reinit_points(positions, volumes);
+          const double c_d = material->dilatational_wave_speed(
+            material->initial_state().temperature);
+          stabilisation =
+            parameters.stabilisation_factor * material->density() * c_d * c_d;
+        }
+      else
+        cells.reinit_cells(tria, parameters.quadrature_order);
       cells.compute(*search, visibility, parameters.conditioning_threshold);
       faces.reinit_boundary_faces(tria, parameters.quadrature_order);
       faces.compute(*search, visibility, parameters.conditioning_threshold);
@@ -125,6 +142,9 @@ namespace meshfrac
           min_spacing = std::min(min_spacing, cell->minimum_vertex_distance());
       min_spacing = Utilities::MPI::min(min_spacing, comm);
 
+      if (stabilisation > 0)
+        initialize_stabilisation();
+
       const unsigned int n_points = cells.n_points();
       F_old.assign(n_points, unit_symmetric_tensor<3>());
       F_new = F_old;
@@ -135,6 +155,48 @@ namespace meshfrac
       initial_rcond = cells.rcond;
       internal_force_timer.reset();
       material_timer.reset();
+    }
+
+
+
+    void
+    EFGExplicitSystem::initialize_stabilisation()
+    {
+      // Per entry dX_J = X_J - X, per point the constant sums and
+      // c = 2 alpha M V / sum_J |dX_J|^2, per particle the diagonal
+      // sum over the points of its support of c.
+      entry_offset.resize(cells.n_entries());
+      fit.assign(cells.n_points(), LinearFit());
+      initialize_vector(stabilisation_diagonal);
+      std::vector<unsigned int> entry_particle(cells.n_entries());
+      for (unsigned int g = 0; g < cells.n_groups(); ++g)
+        for (unsigned int e = cells.entry_start[cells.group_point_start[g]];
+             e < cells.entry_start[cells.group_point_start[g + 1]];
+             ++e)
+          entry_particle[e] =
+            cells.group_particles[cells.group_particle_start[g] +
+                                  cells.entry_local[e]];
+      for (unsigned int q = 0; q < cells.n_points(); ++q)
+        {
+          for (unsigned int e = cells.entry_start[q];
+               e < cells.entry_start[q + 1];
+               ++e)
+            {
+              entry_offset[e] =
+                particle_set.position(entry_particle[e]) - cells.points[q];
+              fit[q].s1 += entry_offset[e];
+              fit[q].s2 += outer_product(entry_offset[e], entry_offset[e]);
+            }
+          const double m     = trace(fit[q].s2);
+          fit[q].coefficient = m > 0 ? 2 * stabilisation * cells.JxW[q] / m : 0;
+          for (unsigned int e = cells.entry_start[q];
+               e < cells.entry_start[q + 1];
+               ++e)
+            for (unsigned int c = 0; c < 3; ++c)
+              stabilisation_diagonal.local_element(
+                vector_index[entry_particle[e]] + c) += fit[q].coefficient;
+        }
+      stabilisation_diagonal.compress(VectorOperation::add);
     }
 
 
@@ -189,8 +251,41 @@ namespace meshfrac
                       F[a][b] += uI[a] * dN[b];
                 }
               result[out] = F;
+              if (all && stabilisation > 0)
+                add_stabilisation_sums(q, F);
             }
         }
+    }
+
+
+
+    void
+    EFGExplicitSystem::add_stabilisation_sums(const unsigned int  q,
+                                              const Tensor<2, 3> &F) const
+    {
+      // z_J = u_J - u_h - G dX_J (G = F - I) summed: Z = U - n u_h - G s1,
+      // S = sum_J z_J (x) dX_J = B - u_h (x) s1 - G s2, with U = sum_J u_J,
+      // B = sum_J u_J (x) dX_J and the constant sums s1 = sum_J dX_J,
+      // s2 = sum_J dX_J (x) dX_J. The force on particle K is then
+      // c (u_K - u_h - G dX_K - N_K Z - S Grad N_K): the first term is the
+      // diagonal c u_K (stabilisation_diagonal), the others go with the
+      // scatter of P Grad N.
+      Tensor<1, 3> u_h, U;
+      Tensor<2, 3> B;
+      for (unsigned int e = cells.entry_start[q]; e < cells.entry_start[q + 1];
+           ++e)
+        {
+          const Tensor<1, 3> &uJ = buffer[cells.entry_local[e]];
+          u_h += cells.values[e] * uJ;
+          U += uJ;
+          B += outer_product(uJ, entry_offset[e]);
+        }
+      const Tensor<2, 3> G = F - unit_symmetric_tensor<3>();
+      LinearFit         &f = fit[q];
+      f.u_h                = u_h;
+      f.Z = U - double(cells.entry_start[q + 1] - cells.entry_start[q]) * u_h -
+            G * f.s1;
+      f.S = B - outer_product(u_h, f.s1) - G * f.s2;
     }
 
 
@@ -244,15 +339,39 @@ namespace meshfrac
                ++q)
             {
               // F_old now holds F_{n+1}; P belongs to it.
-              const Tensor<2, 3> PJ = P[q] * cells.JxW[q];
-              for (unsigned int e = cells.entry_start[q];
-                   e < cells.entry_start[q + 1];
-                   ++e)
-                buffer[cells.entry_local[e]] += PJ * cells.gradients[e];
+              Tensor<2, 3> PJ = P[q] * cells.JxW[q];
+              if (stabilisation > 0)
+                {
+                  // The stabilisation force without its diagonal part
+                  // (add_stabilisation_sums()).
+                  const double       c = fit[q].coefficient;
+                  const Tensor<2, 3> cG =
+                    c * (F_old[q] - unit_symmetric_tensor<3>());
+                  const Tensor<1, 3> cZ  = c * fit[q].Z;
+                  const Tensor<1, 3> cuh = c * fit[q].u_h;
+                  PJ -= c * fit[q].S;
+                  for (unsigned int e = cells.entry_start[q];
+                       e < cells.entry_start[q + 1];
+                       ++e)
+                    buffer[cells.entry_local[e]] += PJ * cells.gradients[e] -
+                                                    cG * entry_offset[e] -
+                                                    cells.values[e] * cZ - cuh;
+                }
+              else
+                for (unsigned int e = cells.entry_start[q];
+                     e < cells.entry_start[q + 1];
+                     ++e)
+                  buffer[cells.entry_local[e]] += PJ * cells.gradients[e];
             }
           add_buffer(cells, g, internal_force);
         }
       internal_force.compress(VectorOperation::add);
+      if (stabilisation > 0)
+        for (unsigned int i = 0; i < particle_set.n_locally_owned(); ++i)
+          for (unsigned int c = 0; c < 3; ++c)
+            internal_force.local_element(vector_index[i] + c) +=
+              stabilisation_diagonal.local_element(vector_index[i] + c) *
+              u_ghosted.local_element(vector_index[i] + c);
       internal_force_timer.stop();
 
       // Follower pressure on the inner surface (Nanson):
@@ -422,6 +541,9 @@ namespace meshfrac
     void
     EFGExplicitSystem::deactivate(const unsigned int q)
     {
+      Assert(stabilisation == 0,
+             ExcMessage("Points of the stabilised nodal integration cannot "
+                        "be deactivated (fracture needs cell Gauss points)"));
       active[q]                  = false;
       states[q].kirchhoff_stress = 0;
       P[q]                       = 0;
@@ -435,6 +557,8 @@ namespace meshfrac
     {
       const unsigned int n_rebuilt = cells.update(regions);
       faces.update(regions);
+      if (stabilisation > 0)
+        initialize_stabilisation();
       if (u_ghosted.size() > 0)
         deformation_gradients(cells, u_ghosted, F_old);
       for (unsigned int q = 0; q < cells.n_points(); ++q)

@@ -22,6 +22,19 @@ namespace meshfrac
       /// Gauss points per direction on the background cells and faces.
       unsigned int quadrature_order = 2;
       /**
+       * Where the explicit solver integrates the internal force: "cell
+       * Gauss" (the Gauss points of the background cells) or "particles"
+       * (stabilised nodal integration: one point per particle, weight = its
+       * volume).
+       */
+      std::string integration = "cell Gauss";
+      /**
+       * Nodal integration: weight alpha of the penalty on the non-affine
+       * part of the coefficients in each support, relative to the P-wave
+       * modulus (0 = none).
+       */
+      double stabilisation_factor = 0.1;
+      /**
        * Smallest acceptable reciprocal condition number (1-norm estimate) of
        * the scaled MLS moment matrix; below it the fallback applies.
        */

@@ -51,9 +51,13 @@ namespace meshfrac
         const dealii::parallel::distributed::Triangulation<dim> &tria,
         unsigned int                                             order);
 
-      /// One group per point of @p points (JxW = 1), e.g. the particles.
+      /**
+       * One group per point of @p points, e.g. the particles, with JxW =
+       * @p weights (1 if empty).
+       */
       void
-      reinit_points(const std::vector<dealii::Point<dim>> &points);
+      reinit_points(const std::vector<dealii::Point<dim>> &points,
+                    const std::vector<double>             &weights = {});
 
       /**
        * Compute the shape data at all points. @p search, and @p visibility

@@ -40,6 +40,14 @@ namespace meshfrac
      *    formula gives the current area and normal), p evaluated at the
      *    reference axial position of the face quadrature point.
      *
+     * Integration (EFG/Integration): at the Gauss points of the background
+     * cells, or at the particles (nodal integration, one point per owned
+     * particle with its volume as weight: "the points" below are then the
+     * particles). Nodal integration is stabilised by a penalty on the
+     * non-affine part of the coefficients of each support (see
+     * add_stabilisation_force()), which linear fields and rigid motions do
+     * not feel.
+     *
      * Fixed ends (Axial constraint = fixed ends): the MLS functions are not
      * interpolating, so the axial coefficient u_I,x of every particle whose
      * support reaches an end plane (|X_I,x - x_end| < r_I) is held at zero.
@@ -301,6 +309,25 @@ namespace meshfrac
                             const DistributedVector           &u,
                             std::vector<dealii::Tensor<2, 3>> &result) const;
 
+      /**
+       * Nodal-integration stabilisation (EFG/Stabilisation factor): the
+       * energy alpha M V sum_J |z_J|^2 / m of every point, with z_J = u_J -
+       * u_h(X) - (F - I)(X_J - X) the deviation of coefficient u_J from the
+       * linear fit and m = sum_J |X_J - X|^2. Set up entry_offset, fit and
+       * stabilisation_diagonal.
+       */
+      void
+      initialize_stabilisation();
+
+      /**
+       * After the gather of point @p q (the group's coefficients in the
+       * buffer, @p F its deformation gradient): the sums Z and S of its
+       * deviations z_J, for the scatter of the stabilisation force.
+       */
+      void
+      add_stabilisation_sums(unsigned int                q,
+                             const dealii::Tensor<2, 3> &F) const;
+
       /// Zero the buffer for the particles of group @p g of @p table.
       void
       clear_buffer(const EFG::ShapeTable<3> &table, unsigned int g) const;
@@ -329,6 +356,26 @@ namespace meshfrac
       /// Owned particles whose axial coefficient is held at zero.
       std::vector<unsigned int> constrained;
       double                    min_spacing = 0;
+      /// alpha M of the nodal-integration stabilisation (0: none).
+      double stabilisation = 0;
+      /// Per point: the linear fit data of the stabilisation.
+      struct LinearFit
+      {
+        /// sum_J dX_J and sum_J dX_J (x) dX_J (constant).
+        dealii::Tensor<1, 3> s1;
+        dealii::Tensor<2, 3> s2;
+        /// 2 alpha M V / sum_J |dX_J|^2.
+        double coefficient = 0;
+        /// Of the current step: u_h(X), Z = sum_J z_J, S = sum z_J (x) dX_J.
+        dealii::Tensor<1, 3> u_h, Z;
+        dealii::Tensor<2, 3> S;
+      };
+      mutable std::vector<LinearFit> fit;
+      /// Per entry: X_J - X of the stabilisation.
+      std::vector<dealii::Tensor<1, 3>> entry_offset;
+      /// Per particle: the sum of the stabilisation coefficients c of the
+      /// points whose support holds it (the diagonal of the force).
+      DistributedVector stabilisation_diagonal;
 
       /// Call @p f(local particle, N) for the entries of cell point @p q.
       template <typename Function>
@@ -351,8 +398,9 @@ namespace meshfrac
       std::vector<double>               face_x, face_p;
       /// Reusable gather/scatter buffer (3 per particle of a group).
       mutable std::vector<dealii::Tensor<1, 3>> buffer;
-      dealii::Timer                             internal_force_timer;
-      dealii::Timer                             material_timer;
+
+      dealii::Timer internal_force_timer;
+      dealii::Timer material_timer;
     };
   } // namespace Solvers
 } // namespace meshfrac
