@@ -52,6 +52,13 @@ target_include_directories(meshfrac_library PUBLIC ${CMAKE_SOURCE_DIR}/include)
 target_include_directories(meshfrac_library SYSTEM PUBLIC ${GMSH_INCLUDE_DIR})
 target_link_libraries(meshfrac_library Eigen3::Eigen ${GMSH_LIBRARY})
 deal_ii_setup_target(meshfrac_library)
+# The kernels of the explicit step (gather, scatter, material update) run
+# 10^4 - 10^5 times per study: -O3 (vectorisation) on top of deal.II's -O2
+# (benchmarks/explicit_throughput measures the gain).
+set_source_files_properties(
+  ${CMAKE_SOURCE_DIR}/source/solvers/efg_explicit_system.cc
+  ${CMAKE_SOURCE_DIR}/source/material/hypoelastic_model.cc
+  PROPERTIES COMPILE_OPTIONS "$<$<CONFIG:Release>:-O3>")
 
 # Thin executables: one per file in source/main/.
 file(GLOB MESHFRAC_MAINS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/source/main/*.cc)

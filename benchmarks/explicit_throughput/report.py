@@ -2,9 +2,10 @@
 """Collect the runs of the explicit throughput benchmark into a table.
 
 Reads RUNS, a file written by run.sh with one line per run:
-    meshfrac RANKS SUMMARY_JSON COMMAND...
-    lammps   RANKS LOG_LAMMPS   COMMAND...
-prints the table and the ratios meshfrac / LAMMPS, and writes results.md
+    meshfrac-VARIANT RANKS SUMMARY_JSON COMMAND...
+    lammps           RANKS LOG_LAMMPS   COMMAND...
+(VARIANT: gauss or nodal, the EFG integration) prints the table and the
+ratios of each meshfrac variant / LAMMPS, and writes results.md
 (--output) with the table, the machine and the commands.
 """
 
@@ -99,7 +100,8 @@ def main():
     with open(args.runs) as f:
         for line in f:
             code, ranks, path, command = line.rstrip("\n").split(" ", 3)
-            row = meshfrac_row(path) if code == "meshfrac" else lammps_row(path)
+            row = (meshfrac_row(path) if code.startswith("meshfrac")
+                   else lammps_row(path))
             row["code"], row["ranks"] = code, int(ranks)
             rows.append(row)
             commands.append(command)
@@ -115,26 +117,29 @@ def main():
             f"| {fmt(r['force'], '.3f')} | {fmt(r['material'], '.3f')} "
             f"| {fmt(r['other'], '.3f')} | {r['setup']:.1f} |")
     ratios = []
+    variants = sorted({r["code"] for r in rows if r["code"] != "lammps"})
     for ranks in sorted({r["ranks"] for r in rows}):
-        m = [r["pps"] for r in rows if r["ranks"] == ranks and r["code"] == "meshfrac"]
         l = [r["pps"] for r in rows if r["ranks"] == ranks and r["code"] == "lammps"]
-        if m and l:
-            ratio = (sum(m) / len(m)) / (sum(l) / len(l))
+        for variant in variants:
+            m = [r for r in rows if r["ranks"] == ranks and r["code"] == variant]
+            if not (m and l):
+                continue
+            lammps = sum(l) / len(l)
+            ratio = sum(r["pps"] for r in m) / len(m) / lammps
             verdict = "meets" if ratio >= 1 else "misses"
-            ratios.append(f"- {ranks} rank(s): meshfrac / LAMMPS particle-steps/s = "
-                          f"{ratio:.3f} ({verdict} the target >= 1)")
-            q = [r["qps"] for r in rows if r["ranks"] == ranks and r["code"] == "meshfrac"]
-            ratios.append(f"  (meshfrac quadrature-point-steps/s / LAMMPS particle-steps/s = "
-                          f"{(sum(q) / len(q)) / (sum(l) / len(l)):.3f})")
+            ratios.append(f"- {ranks} rank(s): {variant} / LAMMPS particle-steps/s = "
+                          f"{ratio:.3f} ({verdict} the target >= 1); "
+                          f"quadrature-point-steps/s / LAMMPS particle-steps/s = "
+                          f"{sum(r['qps'] for r in m) / len(m) / lammps:.3f}")
     table = "\n".join(lines)
     print(table)
     print("\n".join(ratios))
 
     nproc, model = machine()
     bonds = [r["bonds"] for r in rows if r.get("bonds")]
-    meshfrac_rows = [r for r in rows if r["code"] == "meshfrac"]
-    points_per_particle = (meshfrac_rows[0]["points"] / meshfrac_rows[0]["particles"]
-                           if meshfrac_rows else float("nan"))
+    def points_per_particle(variant):
+        m = [r for r in rows if r["code"] == variant]
+        return m[0]["points"] / m[0]["particles"] if m else float("nan")
     now = datetime.datetime.now().astimezone().strftime("%Y-%m-%d %H:%M %Z")
     with open(args.output, "w") as out:
         out.write(f"""# Explicit step throughput: meshfrac EFG against LAMMPS peri/lps
@@ -154,12 +159,18 @@ the wall: 3 layers); LAMMPS gets the same cylindrical lattice (3 x 127 x
 329) from `lammps_tube.py`, each particle with volume V_tube / N.
 
 - meshfrac: `tube_125k.prm`, elastic Al (E = 69 GPa, nu = 0.33, rho = 2719),
-  fixed ends, a sudden 1 MPa internal pressure, default EFG parameters
-  (support 2 x the longest cell edge = 2 mm, 2x2x2 Gauss points:
-  {points_per_particle:.2f} quadrature points per particle), time step
-  0.5 x shortest edge / wave speed. The loop time is the time-stepping loop
-  only (set-up excluded), and includes the two solution outputs (step 0 and
-  the last step) and the statistics rows.
+  fixed ends, a sudden 1 MPa internal pressure, no fracture, support 2 x
+  the longest cell edge = 2 mm, time step 0.5 x shortest edge / wave speed,
+  in two variants:
+  - meshfrac-gauss: the default cell Gauss integration (2x2x2 points per
+    cell and 2x2 per face: {points_per_particle("meshfrac-gauss"):.2f}
+    quadrature points per particle);
+  - meshfrac-nodal: `EFG/Integration = particles` (stabilised nodal
+    integration, {points_per_particle("meshfrac-nodal"):.2f} points per
+    particle) with `Face quadrature order = 1`.
+  The loop time is the time-stepping loop only (set-up excluded), and
+  includes the two solution outputs (step 0 and the last step) and the
+  statistics rows.
 - LAMMPS: `pair_style peri/lps` with the bulk and shear moduli of the same
   material, lattice spacing Delta = (V_tube / N)^(1/3) = 0.666 mm (the cubic
   lattice of the same particle density), horizon 3.015 Delta = 2.01 mm (so
@@ -173,9 +184,8 @@ the wall: 3 layers); LAMMPS gets the same cylindrical lattice (3 x 127 x
 Per quadrature point, meshfrac's step does about the work of one
 peridynamic particle (a support of ~40 particles against a family of ~30
 bonds), so the ratio of quadrature-point-steps/s to LAMMPS's
-particle-steps/s is printed too: with {points_per_particle:.2f} points per
-particle the particle-step ratio is that ratio divided by
-{points_per_particle:.2f}.
+particle-steps/s is printed too: the particle-step ratio is that ratio
+divided by the points per particle.
 
 The time split of meshfrac (internal force, material update, other = loop
 time minus both) comes from the summary.json keys `time_internal_force_s`

@@ -6,12 +6,12 @@
 #
 # build_dir (default: build/ next to benchmarks/) holds the meshfrac
 # executable; the runs go to build_dir/benchmarks/explicit_throughput/. The
-# two codes alternate: meshfrac 1 rank, LAMMPS 1 rank, meshfrac 2 ranks,
-# LAMMPS 2 ranks (ROUNDS=n repeats the sequence). Prints the table and the
+# codes alternate: meshfrac (cell Gauss, then nodal integration) 1 rank,
+# LAMMPS 1 rank, the same on 2 ranks (ROUNDS=n repeats the sequence). Prints the table and the
 # ratios meshfrac / LAMMPS and writes results.md next to this script
 # (RESULTS=file writes elsewhere). Environment: LMP (the LAMMPS executable,
 # default lmp), LAMMPS_STEPS (default 200), RANKS (default "1 2").
-# Takes about 5 minutes on 2 cores.
+# Takes about 7 minutes on 2 cores.
 set -euo pipefail
 
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
@@ -54,14 +54,19 @@ print(2 * math.ceil(r_m * (math.pi - math.asin(0.5 * w / r_m)) / h) + 1)")
 : > runs.txt
 for round in $(seq "$rounds"); do
   for np in $ranks_list; do
-    dir=meshfrac_np${np}_r${round}
-    sed "s|^set Output directory = .*|set Output directory = $dir|" \
-      "$here/tube_125k.prm" > "$dir.prm"
-    command="mpirun -np $np $meshfrac $dir.prm"
-    echo "== $command"
-    $command > "$dir.log" 2>&1 || { cat "$dir.log"; exit 1; }
-    tail -1 "$dir.log"
-    echo "meshfrac $np $work/$dir/summary.json $command" >> runs.txt
+    for variant in gauss nodal; do
+      dir=meshfrac_${variant}_np${np}_r${round}
+      sed "s|^set Output directory = .*|set Output directory = $dir|" \
+        "$here/tube_125k.prm" > "$dir.prm"
+      if [ $variant = nodal ]; then
+        printf 'subsection EFG\n  set Integration = particles\n  set Face quadrature order = 1\nend\n' >> "$dir.prm"
+      fi
+      command="mpirun -np $np $meshfrac $dir.prm"
+      echo "== $command"
+      $command > "$dir.log" 2>&1 || { cat "$dir.log"; exit 1; }
+      tail -1 "$dir.log"
+      echo "meshfrac-$variant $np $work/$dir/summary.json $command" >> runs.txt
+    done
 
     if [ ! -f lammps/tube.data ]; then
       n_particles=$("$python" -c "import json; print(json.load(open('$dir/summary.json'))['n_particles'])")

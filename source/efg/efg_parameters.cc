@@ -30,7 +30,15 @@ namespace meshfrac
                           "2",
                           Integer(1, 10),
                           "Gauss points per direction in every background "
-                          "cell and boundary face.");
+                          "cell (and boundary face, unless Face quadrature "
+                          "order is set).");
+        prm.declare_entry("Face quadrature order",
+                          "0",
+                          Integer(0, 10),
+                          "Gauss points per direction on the boundary faces "
+                          "(the pressure load); 0 = Quadrature order. One "
+                          "point per face suits Integration = particles: "
+                          "about one load point per surface particle.");
         prm.declare_entry(
           "Integration",
           "cell Gauss",
@@ -113,6 +121,7 @@ namespace meshfrac
         support_factor          = prm.get_double("Support factor");
         particle_placement      = prm.get("Particle placement");
         quadrature_order        = prm.get_integer("Quadrature order");
+        face_quadrature_order   = prm.get_integer("Face quadrature order");
         integration             = prm.get("Integration");
         stabilisation_factor    = prm.get_double("Stabilisation factor");
         conditioning_threshold  = prm.get_double("Conditioning threshold");

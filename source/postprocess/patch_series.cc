@@ -102,6 +102,13 @@ namespace meshfrac
             }
         }
 
+      // Fast compression: the output of large runs is written at every
+      // Output interval, and best_compression costs several times more
+      // time for a few percent smaller files.
+      dealii::DataOutBase::VtkFlags flags;
+      flags.compression_level =
+        dealii::DataOutBase::VtkFlags::ZlibCompressionLevel::best_speed;
+      collection.set_flags(flags);
       const std::string record = collection.write_vtu_with_pvtu_record(
         directory + "/", name, times_and_names.size(), comm, 4);
       times_and_names.emplace_back(time, record);

@@ -73,7 +73,7 @@ namespace meshfrac
       else
         cells.reinit_cells(tria, parameters.quadrature_order);
       cells.compute(*search, visibility, parameters.conditioning_threshold);
-      faces.reinit_boundary_faces(tria, parameters.quadrature_order);
+      faces.reinit_boundary_faces(tria, parameters.face_order());
       faces.compute(*search, visibility, parameters.conditioning_threshold);
 
       for (const auto &cell : tria.active_cell_iterators())
@@ -153,8 +153,6 @@ namespace meshfrac
       plastic_increment.resize(n_points);
       active.assign(n_points, true);
       initial_rcond = cells.rcond;
-      internal_force_timer.reset();
-      material_timer.reset();
     }
 
 
@@ -165,27 +163,30 @@ namespace meshfrac
       // Per entry dX_J = X_J - X, per point the constant sums and
       // c = 2 alpha M V / sum_J |dX_J|^2, per particle the diagonal
       // sum over the points of its support of c.
-      entry_offset.resize(cells.n_entries());
       fit.assign(cells.n_points(), LinearFit());
       initialize_vector(stabilisation_diagonal);
-      std::vector<unsigned int> entry_particle(cells.n_entries());
+      entry_particle.resize(cells.n_entries());
+      entry_dof.resize(cells.n_entries());
       for (unsigned int g = 0; g < cells.n_groups(); ++g)
         for (unsigned int e = cells.entry_start[cells.group_point_start[g]];
              e < cells.entry_start[cells.group_point_start[g + 1]];
              ++e)
-          entry_particle[e] =
-            cells.group_particles[cells.group_particle_start[g] +
-                                  cells.entry_local[e]];
+          {
+            entry_particle[e] =
+              cells.group_particles[cells.group_particle_start[g] +
+                                    cells.entry_local[e]];
+            entry_dof[e] = vector_index[entry_particle[e]];
+          }
       for (unsigned int q = 0; q < cells.n_points(); ++q)
         {
           for (unsigned int e = cells.entry_start[q];
                e < cells.entry_start[q + 1];
                ++e)
             {
-              entry_offset[e] =
+              const Tensor<1, 3> dX =
                 particle_set.position(entry_particle[e]) - cells.points[q];
-              fit[q].s1 += entry_offset[e];
-              fit[q].s2 += outer_product(entry_offset[e], entry_offset[e]);
+              fit[q].s1 += dX;
+              fit[q].s2 += outer_product(dX, dX);
             }
           const double m     = trace(fit[q].s2);
           fit[q].coefficient = m > 0 ? 2 * stabilisation * cells.JxW[q] / m : 0;
@@ -193,8 +194,8 @@ namespace meshfrac
                e < cells.entry_start[q + 1];
                ++e)
             for (unsigned int c = 0; c < 3; ++c)
-              stabilisation_diagonal.local_element(
-                vector_index[entry_particle[e]] + c) += fit[q].coefficient;
+              stabilisation_diagonal.local_element(entry_dof[e] + c) +=
+                fit[q].coefficient;
         }
       stabilisation_diagonal.compress(VectorOperation::add);
     }
@@ -215,44 +216,20 @@ namespace meshfrac
       const DistributedVector   &u,
       std::vector<Tensor<2, 3>> &result) const
     {
-      // All groups of the cell table, or the pressure groups of the face
-      // table (result then in the order of pressure_groups).
-      const bool         all = (&table == &cells);
-      const unsigned int n_groups =
-        all ? table.n_groups() : pressure_groups.size();
-      unsigned int out = 0;
-      for (unsigned int k = 0; k < n_groups; ++k)
+      // All groups of the cell table (result in point order), or the
+      // pressure groups of the face table (result then in the order of
+      // pressure_groups).
+      if (&table == &cells)
+        for (unsigned int g = 0; g < table.n_groups(); ++g)
+          gather_group(table, g, u, result.data() + table.group_point_start[g]);
+      else
         {
-          const unsigned int  g     = all ? k : pressure_groups[k];
-          const unsigned int  first = table.group_particle_start[g];
-          const unsigned int  n     = table.group_particle_start[g + 1] - first;
-          const unsigned int *particles = table.group_particles.data() + first;
-          if (buffer.size() < n)
-            buffer.resize(n);
-          for (unsigned int j = 0; j < n; ++j)
+          unsigned int out = 0;
+          for (const unsigned int g : pressure_groups)
             {
-              const unsigned int base = vector_index[particles[j]];
-              for (unsigned int c = 0; c < 3; ++c)
-                buffer[j][c] = u.local_element(base + c);
-            }
-          for (unsigned int q = table.group_point_start[g];
-               q < table.group_point_start[g + 1];
-               ++q, ++out)
-            {
-              Tensor<2, 3> F = unit_symmetric_tensor<3>();
-              for (unsigned int e = table.entry_start[q];
-                   e < table.entry_start[q + 1];
-                   ++e)
-                {
-                  const Tensor<1, 3> &uI = buffer[table.entry_local[e]];
-                  const Tensor<1, 3> &dN = table.gradients[e];
-                  for (unsigned int a = 0; a < 3; ++a)
-                    for (unsigned int b = 0; b < 3; ++b)
-                      F[a][b] += uI[a] * dN[b];
-                }
-              result[out] = F;
-              if (all && stabilisation > 0)
-                add_stabilisation_sums(q, F);
+              gather_group(table, g, u, result.data() + out);
+              out +=
+                table.group_point_start[g + 1] - table.group_point_start[g];
             }
         }
     }
@@ -260,25 +237,73 @@ namespace meshfrac
 
 
     void
-    EFGExplicitSystem::add_stabilisation_sums(const unsigned int  q,
-                                              const Tensor<2, 3> &F) const
+    EFGExplicitSystem::gather_group(const EFG::ShapeTable<3> &table,
+                                    const unsigned int        g,
+                                    const DistributedVector  &u,
+                                    Tensor<2, 3>             *result) const
     {
-      // z_J = u_J - u_h - G dX_J (G = F - I) summed: Z = U - n u_h - G s1,
-      // S = sum_J z_J (x) dX_J = B - u_h (x) s1 - G s2, with U = sum_J u_J,
-      // B = sum_J u_J (x) dX_J and the constant sums s1 = sum_J dX_J,
-      // s2 = sum_J dX_J (x) dX_J. The force on particle K is then
-      // c (u_K - u_h - G dX_K - N_K Z - S Grad N_K): the first term is the
-      // diagonal c u_K (stabilisation_diagonal), the others go with the
-      // scatter of P Grad N.
-      Tensor<1, 3> u_h, U;
-      Tensor<2, 3> B;
+      const unsigned int  first     = table.group_particle_start[g];
+      const unsigned int  n         = table.group_particle_start[g + 1] - first;
+      const unsigned int *particles = table.group_particles.data() + first;
+      if (buffer.size() < n)
+        buffer.resize(n);
+      for (unsigned int j = 0; j < n; ++j)
+        {
+          const unsigned int base = vector_index[particles[j]];
+          for (unsigned int c = 0; c < 3; ++c)
+            buffer[j][c] = u.local_element(base + c);
+        }
+      for (unsigned int q = table.group_point_start[g];
+           q < table.group_point_start[g + 1];
+           ++q, ++result)
+        {
+          Tensor<2, 3> F = unit_symmetric_tensor<3>();
+          for (unsigned int e = table.entry_start[q];
+               e < table.entry_start[q + 1];
+               ++e)
+            {
+              const Tensor<1, 3> &uI = buffer[table.entry_local[e]];
+              const Tensor<1, 3> &dN = table.gradients[e];
+              for (unsigned int a = 0; a < 3; ++a)
+                for (unsigned int b = 0; b < 3; ++b)
+                  F[a][b] += uI[a] * dN[b];
+            }
+          *result = F;
+        }
+    }
+
+
+
+    Tensor<2, 3>
+    EFGExplicitSystem::gather_with_fit(const unsigned int q) const
+    {
+      // One pass over the entries: F and the sums of the deviations
+      // z_J = u_J - u_h - G dX_J (G = F - I, dX_J = X_J - X):
+      // Z = U - n u_h - G s1, S = sum_J z_J (x) dX_J = B - u_h (x) s1 - G s2,
+      // with U = sum_J u_J, B = sum_J u_J (x) dX_J and the constant sums
+      // s1 = sum_J dX_J, s2 = sum_J dX_J (x) dX_J. The force on particle K is
+      // then c (u_K - u_h - G dX_K - N_K Z - S Grad N_K): the first term is
+      // the diagonal c u_K (stabilisation_diagonal), the others are
+      // scattered by scatter_with_fit().
+      const Point<3> &X = cells.points[q];
+      Tensor<2, 3>    F = unit_symmetric_tensor<3>(), B;
+      Tensor<1, 3>    u_h, U;
       for (unsigned int e = cells.entry_start[q]; e < cells.entry_start[q + 1];
            ++e)
         {
-          const Tensor<1, 3> &uJ = buffer[cells.entry_local[e]];
+          Tensor<1, 3> uJ;
+          for (unsigned int c = 0; c < 3; ++c)
+            uJ[c] = u_ghosted.local_element(entry_dof[e] + c);
+          const Tensor<1, 3> &dN = cells.gradients[e];
+          const Tensor<1, 3>  dX = particle_set.position(entry_particle[e]) - X;
+          for (unsigned int a = 0; a < 3; ++a)
+            for (unsigned int b = 0; b < 3; ++b)
+              {
+                F[a][b] += uJ[a] * dN[b];
+                B[a][b] += uJ[a] * dX[b];
+              }
           u_h += cells.values[e] * uJ;
           U += uJ;
-          B += outer_product(uJ, entry_offset[e]);
         }
       const Tensor<2, 3> G = F - unit_symmetric_tensor<3>();
       LinearFit         &f = fit[q];
@@ -286,6 +311,32 @@ namespace meshfrac
       f.Z = U - double(cells.entry_start[q + 1] - cells.entry_start[q]) * u_h -
             G * f.s1;
       f.S = B - outer_product(u_h, f.s1) - G * f.s2;
+      return F;
+    }
+
+
+
+    void
+    EFGExplicitSystem::scatter_with_fit(const unsigned int q,
+                                        DistributedVector &internal_force) const
+    {
+      // P Grad N JxW and the stabilisation force without its diagonal part
+      // (gather_with_fit()); F_new holds F_{n+1}.
+      const Point<3>    &X  = cells.points[q];
+      const double       c  = fit[q].coefficient;
+      const Tensor<2, 3> PJ = P[q] * cells.JxW[q] - c * fit[q].S;
+      const Tensor<2, 3> cG = c * (F_new[q] - unit_symmetric_tensor<3>());
+      const Tensor<1, 3> cZ = c * fit[q].Z, cuh = c * fit[q].u_h;
+      for (unsigned int e = cells.entry_start[q]; e < cells.entry_start[q + 1];
+           ++e)
+        {
+          const Tensor<1, 3> f =
+            PJ * cells.gradients[e] -
+            cG * (particle_set.position(entry_particle[e]) - X) -
+            cells.values[e] * cZ - cuh;
+          for (unsigned int k = 0; k < 3; ++k)
+            internal_force.local_element(entry_dof[e] + k) += f[k];
+        }
     }
 
 
@@ -305,66 +356,58 @@ namespace meshfrac
       u_ghosted.copy_locally_owned_data_from(displacement);
       u_ghosted.update_ghost_values();
 
-      // Internal force: F, one batched material update, scatter P Grad N.
-      internal_force_timer.start();
-      deformation_gradients(cells, u_ghosted, F_new);
-      internal_force_timer.stop();
-      material_timer.start();
-      material->update(time_step,
-                       make_array_view(std::as_const(F_old)),
-                       make_array_view(std::as_const(F_new)),
-                       make_array_view(states),
-                       make_array_view(P),
-                       make_array_view(plastic_increment));
-      material_timer.stop();
-      internal_force_timer.start();
-      for (unsigned int q = 0; q < cells.n_points(); ++q)
-        if (active[q])
-          plastic_work_local += plastic_increment[q] * cells.JxW[q];
-        else
-          {
-            states[q].kirchhoff_stress = 0;
-            P[q]                       = 0;
-          }
-      F_old.swap(F_new);
-
-      // Scatter per group into the gather buffer (contiguous), then once
-      // into the vector.
-      internal_force = 0;
-      for (unsigned int g = 0; g < cells.n_groups(); ++g)
+      // Internal force in chunks of groups (about chunk_points points):
+      // gather F, one batched material update, scatter P Grad N - the
+      // chunk's shape data are still in the cache for the scatter.
+      constexpr unsigned int chunk_points = 256;
+      internal_force                      = 0;
+      for (unsigned int g0 = 0, g1 = 0; g0 < cells.n_groups(); g0 = g1)
         {
-          clear_buffer(cells, g);
-          for (unsigned int q = cells.group_point_start[g];
-               q < cells.group_point_start[g + 1];
-               ++q)
-            {
-              // F_old now holds F_{n+1}; P belongs to it.
-              Tensor<2, 3> PJ = P[q] * cells.JxW[q];
-              if (stabilisation > 0)
-                {
-                  // The stabilisation force without its diagonal part
-                  // (add_stabilisation_sums()).
-                  const double       c = fit[q].coefficient;
-                  const Tensor<2, 3> cG =
-                    c * (F_old[q] - unit_symmetric_tensor<3>());
-                  const Tensor<1, 3> cZ  = c * fit[q].Z;
-                  const Tensor<1, 3> cuh = c * fit[q].u_h;
-                  PJ -= c * fit[q].S;
-                  for (unsigned int e = cells.entry_start[q];
-                       e < cells.entry_start[q + 1];
-                       ++e)
-                    buffer[cells.entry_local[e]] += PJ * cells.gradients[e] -
-                                                    cG * entry_offset[e] -
-                                                    cells.values[e] * cZ - cuh;
-                }
-              else
-                for (unsigned int e = cells.entry_start[q];
-                     e < cells.entry_start[q + 1];
-                     ++e)
-                  buffer[cells.entry_local[e]] += PJ * cells.gradients[e];
-            }
-          add_buffer(cells, g, internal_force);
+          const unsigned int q0 = cells.group_point_start[g0];
+          while (g1 < cells.n_groups() &&
+                 cells.group_point_start[g1] - q0 < chunk_points)
+            ++g1;
+          const unsigned int q1 = cells.group_point_start[g1];
+
+          internal_force_timer.start();
+          if (stabilisation > 0)
+            for (unsigned int q = q0; q < q1; ++q)
+              F_new[q] = gather_with_fit(q);
+          else
+            for (unsigned int g = g0; g < g1; ++g)
+              gather_group(cells,
+                           g,
+                           u_ghosted,
+                           F_new.data() + cells.group_point_start[g]);
+          internal_force_timer.stop();
+          material_timer.start();
+          material->update(
+            time_step,
+            ArrayView<const Tensor<2, 3>>(F_old.data() + q0, q1 - q0),
+            ArrayView<const Tensor<2, 3>>(F_new.data() + q0, q1 - q0),
+            ArrayView<Material::MaterialPointState>(states.data() + q0,
+                                                    q1 - q0),
+            ArrayView<Tensor<2, 3>>(P.data() + q0, q1 - q0),
+            ArrayView<double>(plastic_increment.data() + q0, q1 - q0));
+          material_timer.stop();
+          internal_force_timer.start();
+          for (unsigned int q = q0; q < q1; ++q)
+            if (active[q])
+              plastic_work_local += plastic_increment[q] * cells.JxW[q];
+            else
+              {
+                states[q].kirchhoff_stress = 0;
+                P[q]                       = 0;
+              }
+          if (stabilisation > 0)
+            for (unsigned int q = q0; q < q1; ++q)
+              scatter_with_fit(q, internal_force);
+          else
+            for (unsigned int g = g0; g < g1; ++g)
+              scatter_group(g, internal_force);
+          internal_force_timer.stop();
         }
+      internal_force_timer.start();
       internal_force.compress(VectorOperation::add);
       if (stabilisation > 0)
         for (unsigned int i = 0; i < particle_set.n_locally_owned(); ++i)
@@ -373,6 +416,7 @@ namespace meshfrac
               stabilisation_diagonal.local_element(vector_index[i] + c) *
               u_ghosted.local_element(vector_index[i] + c);
       internal_force_timer.stop();
+      F_old.swap(F_new);
 
       // Follower pressure on the inner surface (Nanson):
       // t dA = -p J F^-T N dA0, once per point, then N_I t dA per entry.
@@ -404,6 +448,27 @@ namespace meshfrac
 
       plastic_work =
         Utilities::MPI::sum(plastic_work_local, tria.get_communicator());
+    }
+
+
+
+    void
+    EFGExplicitSystem::scatter_group(const unsigned int g,
+                                     DistributedVector &internal_force) const
+    {
+      // Into the gather buffer (contiguous), then once into the vector.
+      clear_buffer(cells, g);
+      for (unsigned int q = cells.group_point_start[g];
+           q < cells.group_point_start[g + 1];
+           ++q)
+        {
+          const Tensor<2, 3> PJ = P[q] * cells.JxW[q];
+          for (unsigned int e = cells.entry_start[q];
+               e < cells.entry_start[q + 1];
+               ++e)
+            buffer[cells.entry_local[e]] += PJ * cells.gradients[e];
+        }
+      add_buffer(cells, g, internal_force);
     }
 
 

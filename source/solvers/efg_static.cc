@@ -627,7 +627,7 @@ namespace meshfrac
         parameters.visibility ? &obstacles : nullptr;
       cells.reinit_cells(tria, parameters.quadrature_order);
       cells.compute(*search, visible, parameters.conditioning_threshold);
-      faces.reinit_boundary_faces(tria, parameters.quadrature_order);
+      faces.reinit_boundary_faces(tria, parameters.face_order());
       faces.compute(*search, visible, parameters.conditioning_threshold);
 
       constraints.clear();

@@ -47,6 +47,22 @@ namespace
     return result + text.substr(last);
   }
 
+  /**
+   * Whether the parameter file asks, by the comment line
+   * "# compare: error line without decimal numbers", that the decimal
+   * numbers of its error line are not compared (the energies of a diverging
+   * run amplify round-off); integers such as the step stay.
+   */
+  bool
+  error_numbers_masked(const std::string &prm_file)
+  {
+    std::ifstream in(prm_file);
+    for (std::string line; std::getline(in, line);)
+      if (line == "# compare: error line without decimal numbers")
+        return true;
+    return false;
+  }
+
   std::string
   output_directory_of(const std::string &prm_file)
   {
@@ -81,11 +97,20 @@ main(int argc, char **argv)
   std::ofstream out("output");
   out << "exit status: " << status << '\n';
   if (!error.empty())
-    out << replace_all(error,
-                       std::filesystem::path(prm_file).parent_path().string() +
-                         "/",
-                       "")
-        << '\n';
+    {
+      error =
+        replace_all(error,
+                    std::filesystem::path(prm_file).parent_path().string() +
+                      "/",
+                    "");
+      if (error_numbers_masked(prm_file))
+        error = std::regex_replace(
+          error,
+          std::regex(
+            R"([-+]?[0-9]*\.[0-9]+([eE][-+]?[0-9]+)?|[-+]?[0-9]+[eE][-+]?[0-9]+)"),
+          "x");
+      out << error << '\n';
+    }
   if (status != 0)
     return 0;
 

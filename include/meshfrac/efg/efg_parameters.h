@@ -21,6 +21,9 @@ namespace meshfrac
       std::string particle_placement = "mesh vertices";
       /// Gauss points per direction on the background cells and faces.
       unsigned int quadrature_order = 2;
+      /// Gauss points per direction on the boundary faces (0: Quadrature
+      /// order).
+      unsigned int face_quadrature_order = 0;
       /**
        * Where the explicit solver integrates the internal force: "cell
        * Gauss" (the Gauss points of the background cells) or "particles"
@@ -54,6 +57,14 @@ namespace meshfrac
       unsigned int direct_solver_limit = 30000;
 
       /// Declare subsection EFG in @p prm.
+      /// The face quadrature order in use.
+      unsigned int
+      face_order() const
+      {
+        return face_quadrature_order > 0 ? face_quadrature_order :
+                                           quadrature_order;
+      }
+
       static void
       declare(dealii::ParameterHandler &prm);
 

@@ -55,17 +55,21 @@ namespace meshfrac
       const dealii::Tensor<2, 3> increment =
         (new_deformation - old_deformation) *
         dealii::invert(0.5 * (old_deformation + new_deformation));
+      // The Cayley transform of a skew A with axial vector a has the
+      // closed form (I - A)^{-1} (I + A) = I + 2 / (1 + |a|^2) (A + A^2).
       const dealii::Tensor<2, 3> quarter_spin =
         0.125 * (increment - dealii::transpose(increment));
       const dealii::Tensor<2, 3> identity(dealii::unit_symmetric_tensor<3>());
+      const dealii::Tensor<2, 3> square = quarter_spin * quarter_spin;
+      // |a|^2 = -tr(A^2) / 2 for A = quarter_spin.
+      const double               a2 = -0.5 * dealii::trace(square);
       const dealii::Tensor<2, 3> half_rotation =
-        dealii::invert(identity - quarter_spin) * (identity + quarter_spin);
+        identity + (2 / (1 + a2)) * (quarter_spin + square);
       return {dealii::symmetrize(
                 half_rotation *
                 dealii::Tensor<2, 3>(dealii::symmetrize(increment)) *
                 dealii::transpose(half_rotation)),
-              dealii::invert(identity - 2 * quarter_spin) *
-                (identity + 2 * quarter_spin)};
+              identity + (2 / (1 + 4 * a2)) * (2 * quarter_spin + 4 * square)};
     }
   } // namespace Material
 } // namespace meshfrac

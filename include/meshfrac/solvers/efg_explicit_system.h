@@ -2,9 +2,9 @@
 #define meshfrac_solvers_efg_explicit_system_h
 
 #include <array>
+#include <chrono>
 #include <deal.II/base/symmetric_tensor.h>
 #include <deal.II/base/tensor.h>
-#include <deal.II/base/timer.h>
 #include <deal.II/distributed/tria.h>
 #include <functional>
 #include <memory>
@@ -201,14 +201,14 @@ namespace meshfrac
       double
       internal_force_time() const
       {
-        return internal_force_timer.wall_time();
+        return internal_force_timer.seconds;
       }
 
       /// Wall time of compute_forces() spent in the material update [s].
       double
       material_update_time() const
       {
-        return material_timer.wall_time();
+        return material_timer.seconds;
       }
 
       /// The particles (owned and ghosts).
@@ -313,20 +313,41 @@ namespace meshfrac
        * Nodal-integration stabilisation (EFG/Stabilisation factor): the
        * energy alpha M V sum_J |z_J|^2 / m of every point, with z_J = u_J -
        * u_h(X) - (F - I)(X_J - X) the deviation of coefficient u_J from the
-       * linear fit and m = sum_J |X_J - X|^2. Set up entry_offset, fit and
+       * linear fit and m = sum_J |X_J - X|^2. Set up fit and
        * stabilisation_diagonal.
        */
       void
       initialize_stabilisation();
 
       /**
-       * After the gather of point @p q (the group's coefficients in the
-       * buffer, @p F its deformation gradient): the sums Z and S of its
-       * deviations z_J, for the scatter of the stabilisation force.
+       * Stabilised nodal integration: the deformation gradient of point
+       * @p q from the ghosted displacement and, in the same pass, the sums Z
+       * and S of the deviations z_J of the stabilisation (stored in fit[q]).
+       */
+      dealii::Tensor<2, 3>
+      gather_with_fit(unsigned int q) const;
+
+      /// Stabilised nodal integration: add P Grad N JxW and the
+      /// stabilisation force (without its diagonal) of point @p q to
+      /// @p internal_force.
+      void
+      scatter_with_fit(unsigned int q, DistributedVector &internal_force) const;
+
+      /**
+       * Gather the coefficients of group @p g of @p table from @p u into the
+       * buffer and write the deformation gradients of its points to
+       * @p result (one per point of the group).
        */
       void
-      add_stabilisation_sums(unsigned int                q,
-                             const dealii::Tensor<2, 3> &F) const;
+      gather_group(const EFG::ShapeTable<3> &table,
+                   unsigned int              g,
+                   const DistributedVector  &u,
+                   dealii::Tensor<2, 3>     *result) const;
+
+      /// Add P Grad N JxW (and the stabilisation force) of the points of
+      /// cell group @p g to @p internal_force.
+      void
+      scatter_group(unsigned int g, DistributedVector &internal_force) const;
 
       /// Zero the buffer for the particles of group @p g of @p table.
       void
@@ -371,8 +392,9 @@ namespace meshfrac
         dealii::Tensor<2, 3> S;
       };
       mutable std::vector<LinearFit> fit;
-      /// Per entry: X_J - X of the stabilisation.
-      std::vector<dealii::Tensor<1, 3>> entry_offset;
+      /// Stabilised nodal integration, per entry: the local particle and
+      /// its vector element (component 0).
+      std::vector<unsigned int> entry_particle, entry_dof;
       /// Per particle: the sum of the stabilisation coefficients c of the
       /// points whose support holds it (the diagonal of the force).
       DistributedVector stabilisation_diagonal;
@@ -399,8 +421,27 @@ namespace meshfrac
       /// Reusable gather/scatter buffer (3 per particle of a group).
       mutable std::vector<dealii::Tensor<1, 3>> buffer;
 
-      dealii::Timer internal_force_timer;
-      dealii::Timer material_timer;
+      /// Accumulated wall time of start()-stop() intervals (cheaper than
+      /// dealii::Timer, which also reads the CPU time, at a call per chunk).
+      struct Stopwatch
+      {
+        std::chrono::steady_clock::time_point started;
+        double                                seconds = 0;
+        void
+        start()
+        {
+          started = std::chrono::steady_clock::now();
+        }
+        void
+        stop()
+        {
+          seconds += std::chrono::duration<double>(
+                       std::chrono::steady_clock::now() - started)
+                       .count();
+        }
+      };
+      Stopwatch internal_force_timer;
+      Stopwatch material_timer;
     };
   } // namespace Solvers
 } // namespace meshfrac
