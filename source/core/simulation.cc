@@ -19,6 +19,7 @@
 #include <meshfrac/postprocess/mesh_output.h>
 #include <meshfrac/solvers/efg_explicit_solver.h>
 #include <meshfrac/solvers/efg_static.h>
+#include <meshfrac/solvers/shell_static.h>
 
 namespace meshfrac
 {
@@ -54,8 +55,11 @@ namespace meshfrac
   Simulation::check_availability() const
   {
     const auto &solver = parameters.solver;
-    require_input(solver.method != "Mindlin shell",
-                  "Solver/Method = Mindlin shell is not available yet");
+    require_input(solver.method != "Mindlin shell" ||
+                    solver.analysis == "static",
+                  "Solver/Method = Mindlin shell is available with "
+                  "Solver/Analysis = static only (its explicit dynamics is "
+                  "not available yet)");
     require_input(solver.analysis != "static" ||
                     parameters.material.model == "elastic",
                   "Solver/Analysis = static is linear elastic: Material/Model "
@@ -80,8 +84,22 @@ namespace meshfrac
 
     const std::filesystem::path directory(parameters.output_directory);
     const std::string           msh_file = (directory / "tube.msh").string();
+    run_on_root(comm, [&]() { prepare_output_directory(directory, prm); });
+    if (parameters.solver.method == "Mindlin shell" &&
+        !parameters.solver.mesh_only())
+      {
+        JsonSummary summary;
+        Solvers::run_shell_static(parameters,
+                                  directory.string(),
+                                  summary,
+                                  std::cout);
+        summary.set("total_wall_time_s", timer.wall_time());
+        run_on_root(comm, [&]() {
+          summary.write((directory / "summary.json").string());
+        });
+        return;
+      }
     run_on_root(comm, [&]() {
-      prepare_output_directory(directory, prm);
       Geometry::write_notched_tube_mesh(parameters.geometry, msh_file);
     });
 

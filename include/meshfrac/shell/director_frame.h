@@ -1,0 +1,36 @@
+#ifndef meshfrac_shell_director_frame_h
+#define meshfrac_shell_director_frame_h
+
+#include <deal.II/base/tensor.h>
+
+namespace meshfrac
+{
+  namespace Shell
+  {
+    /**
+     * The orthonormal frame of a shell node: the director V (the unit fibre
+     * through the thickness) and the two rotation axes v1, v2 perpendicular
+     * to it, (v1, v2, V) right-handed. The node's rotation degrees of
+     * freedom are alpha about v1 and beta about v2: a small rotation moves
+     * the director by -alpha v2 + beta v1.
+     */
+    struct DirectorFrame
+    {
+      dealii::Tensor<1, 3> director;
+      dealii::Tensor<1, 3> v1;
+      dealii::Tensor<1, 3> v2;
+    };
+
+    /**
+     * The frame of the director along @p normal (need not be unit length):
+     * v1 = e_x x V / |e_x x V| (or e_y x V / |e_y x V| if V is within about
+     * 45 degrees of e_x), v2 = V x v1. For a tube along x with radial
+     * directors, v1 is the hoop direction and v2 = e_x. Throws if @p normal
+     * is zero.
+     */
+    DirectorFrame
+    make_director_frame(const dealii::Tensor<1, 3> &normal);
+  } // namespace Shell
+} // namespace meshfrac
+
+#endif
