@@ -131,7 +131,8 @@ main(int argc, char **argv)
     log,
     "shell_not_available",
     "subsection Solver\n  set Method = Mindlin shell\n  set End time = 0\nend\n",
-    "Solver/Method = Mindlin shell is not available yet");
+    "Solver/Method = Mindlin shell is available with Solver/Analysis = "
+    "static only");
   check_bad_input(log,
                   "static_not_elastic",
                   "subsection Solver\n  set Analysis = static\n"

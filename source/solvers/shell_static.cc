@@ -592,9 +592,8 @@ namespace meshfrac
           for (const Point<3> &x : triangulation.get_vertices())
             {
               // The angle between the vertex's direction and the target.
-              const double gap =
-                std::abs(std::remainder(std::atan2(x[2], x[1]) - angle,
-                                        2 * M_PI));
+              const double gap = std::abs(
+                std::remainder(std::atan2(x[2], x[1]) - angle, 2 * M_PI));
               if (at_end(x, 0) && gap < distance)
                 {
                   best     = x;
@@ -663,9 +662,13 @@ namespace meshfrac
       std::vector<std::string> columns = {"time"};
       for (const auto &gauge : parameters.output.gauge_points)
         columns.push_back(gauge.name);
-      std::vector<double> row = {time};
+      std::vector<double>                         row = {time};
+      std::vector<std::pair<std::string, double>> named;
       for (const double strain : shell_gauge_hoop_strains(parameters, solver))
-        row.push_back(strain);
+        {
+          named.emplace_back(columns[row.size()], strain);
+          row.push_back(strain);
+        }
       Postprocess::CsvWriter(directory + "/gauges.csv", columns, comm)
         .add_row(row);
       solver.write_solution(directory, time, material.initial_temperature);
@@ -683,6 +686,7 @@ namespace meshfrac
       summary.set("solver", report.solver);
       summary.set("relative_residual", report.relative_residual);
       summary.set("strain_energy", report.strain_energy);
+      summary.set("gauge_hoop_strains", named);
       summary.set("steps", static_cast<std::int64_t>(1));
       summary.set("broken_bonds", static_cast<std::int64_t>(0));
       summary.set("fragments", static_cast<std::int64_t>(0));

@@ -245,7 +245,8 @@ namespace meshfrac
      * on the mid-surface at every Output/Gauge points entry; notch gauges
      * read the notch strip) and solution.pvd (see
      * ShellStaticSolver::write_solution()), and fills @p summary with the
-     * contract keys (n_particles: the number of vertices). Collective.
+     * contract keys (n_particles: the number of vertices) and the gauge
+     * strains (gauge_hoop_strains). Collective.
      */
     void
     run_shell_static(const Parameters  &parameters,
