@@ -6,3 +6,9 @@ add_executable(meshfrac-benchmark-efg-shape-functions
   ${CMAKE_CURRENT_SOURCE_DIR}/efg_shape_functions/efg_shape_functions.cc)
 target_link_libraries(meshfrac-benchmark-efg-shape-functions meshfrac_library)
 deal_ii_setup_target(meshfrac-benchmark-efg-shape-functions)
+
+# The shell obstacle-course convergence table of doc/shell.md.
+add_executable(meshfrac-benchmark-shell-obstacle-course
+  ${CMAKE_CURRENT_SOURCE_DIR}/shell_obstacle_course/shell_obstacle_course.cc)
+target_link_libraries(meshfrac-benchmark-shell-obstacle-course meshfrac_library)
+deal_ii_setup_target(meshfrac-benchmark-shell-obstacle-course)
