@@ -124,13 +124,16 @@ def main():
             m = [r for r in rows if r["ranks"] == ranks and r["code"] == variant]
             if not (m and l):
                 continue
-            lammps = sum(l) / len(l)
-            ratio = sum(r["pps"] for r in m) / len(m) / lammps
+            # Best of the rounds: on a shared machine the fastest run is the
+            # one least disturbed by other jobs.
+            lammps = max(l)
+            best = max(m, key=lambda r: r["pps"])
+            ratio = best["pps"] / lammps
             verdict = "meets" if ratio >= 1 else "misses"
             ratios.append(f"- {ranks} rank(s): {variant} / LAMMPS particle-steps/s = "
                           f"{ratio:.3f} ({verdict} the target >= 1); "
                           f"quadrature-point-steps/s / LAMMPS particle-steps/s = "
-                          f"{sum(r['qps'] for r in m) / len(m) / lammps:.3f}")
+                          f"{best['qps'] / lammps:.3f} (best of {len(m)} and {len(l)} runs)")
     table = "\n".join(lines)
     print(table)
     print("\n".join(ratios))
