@@ -129,10 +129,12 @@ main(int argc, char **argv)
     "Output/Gauge points: gauge 'g2' at x = 1.5 lies outside the tube");
   check_bad_input(
     log,
-    "shell_not_available",
-    "subsection Solver\n  set Method = Mindlin shell\n  set End time = 0\nend\n",
-    "Solver/Method = Mindlin shell is available with Solver/Analysis = "
-    "static only");
+    "shell_not_elastic",
+    "subsection Solver\n  set Method = Mindlin shell\n"
+    "  set End time = 1e-3\nend\n"
+    "subsection Material\n  set Model = Zhou viscoplastic\nend\n",
+    "Solver/Method = Mindlin shell is linear elastic: Material/Model = Zhou "
+    "viscoplastic is not available with it");
   check_bad_input(log,
                   "static_not_elastic",
                   "subsection Solver\n  set Analysis = static\n"

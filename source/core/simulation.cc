@@ -19,6 +19,7 @@
 #include <meshfrac/postprocess/mesh_output.h>
 #include <meshfrac/solvers/efg_explicit_solver.h>
 #include <meshfrac/solvers/efg_static.h>
+#include <meshfrac/solvers/shell_explicit_solver.h>
 #include <meshfrac/solvers/shell_static.h>
 
 namespace meshfrac
@@ -56,10 +57,21 @@ namespace meshfrac
   {
     const auto &solver = parameters.solver;
     require_input(solver.method != "Mindlin shell" ||
-                    solver.analysis == "static",
-                  "Solver/Method = Mindlin shell is available with "
-                  "Solver/Analysis = static only (its explicit dynamics is "
-                  "not available yet)");
+                    parameters.material.model == "elastic",
+                  "Solver/Method = Mindlin shell is linear elastic: "
+                  "Material/Model = " +
+                    parameters.material.model +
+                    " is not available with it (set Material/Model = "
+                    "elastic)");
+    require_input(solver.method != "Mindlin shell" ||
+                    !parameters.fracture.enable ||
+                    parameters.fracture.criterion == "max principal stress",
+                  "Solver/Method = Mindlin shell erodes elements by "
+                  "Fracture/Criterion = max principal stress only");
+    require_input(solver.method != "Mindlin shell" ||
+                    parameters.loading.initial_radial_velocity == 0,
+                  "Loading/Initial radial velocity is not available with "
+                  "Solver/Method = Mindlin shell");
     require_input(solver.analysis != "static" ||
                     parameters.material.model == "elastic",
                   "Solver/Analysis = static is linear elastic: Material/Model "
@@ -89,10 +101,16 @@ namespace meshfrac
         !parameters.solver.mesh_only())
       {
         JsonSummary summary;
-        Solvers::run_shell_static(parameters,
-                                  directory.string(),
-                                  summary,
-                                  std::cout);
+        if (parameters.solver.analysis == "static")
+          Solvers::run_shell_static(parameters,
+                                    directory.string(),
+                                    summary,
+                                    std::cout);
+        else
+          Solvers::run_shell_explicit_dynamics(parameters,
+                                               directory.string(),
+                                               summary,
+                                               std::cout);
         summary.set("total_wall_time_s", timer.wall_time());
         run_on_root(comm, [&]() {
           summary.write((directory / "summary.json").string());

@@ -103,27 +103,102 @@ namespace meshfrac
 
 
 
-    Vector<double>
-    element_surface_load(const ShellElement &element, const SurfaceLoad &load)
+    std::vector<SurfacePoint>
+    surface_points(const ShellElement &element)
     {
-      Vector<double>  f(ShellElement::n_dofs);
-      const QGauss<2> quadrature(2);
+      std::vector<SurfacePoint> points;
+      const QGauss<2>           quadrature(2);
       for (unsigned int q = 0; q < quadrature.size(); ++q)
         {
           const double r      = natural(quadrature.point(q)[0]),
                        s      = natural(quadrature.point(q)[1]);
           Tensor<1, 3> normal = element.surface_normal(r, s);
           // 4: the area of [-1, 1]^2 over that of the unit square.
-          const double dA = normal.norm() * 4 * quadrature.weight(q);
+          const double area = normal.norm() * 4 * quadrature.weight(q);
           normal /= normal.norm();
           if (normal * element.director(r, s) < 0)
             normal = -normal;
-          const Tensor<1, 3> value = load(element.position(r, s, 0), normal);
-          const auto         u     = element.displacements(r, s, 0);
+          points.push_back({element.position(r, s, 0),
+                            normal,
+                            area,
+                            element.displacements(r, s, 0)});
+        }
+      return points;
+    }
+
+
+
+    Vector<double>
+    element_surface_load(const ShellElement &element, const SurfaceLoad &load)
+    {
+      Vector<double> f(ShellElement::n_dofs);
+      for (const SurfacePoint &point : surface_points(element))
+        {
+          const Tensor<1, 3> value = load(point.position, point.normal);
           for (unsigned int k = 0; k < ShellElement::n_dofs; ++k)
-            f[k] += (u[k] * value) * dA;
+            f[k] += (point.displacements[k] * value) * point.area;
         }
       return f;
+    }
+
+
+
+    Vector<double>
+    element_lumped_mass(const ShellElement &element,
+                        const double        density,
+                        const unsigned int  n_thickness_points)
+    {
+      Vector<double>      mass(ShellElement::n_dofs);
+      const Quadrature<3> quadrature = shell_quadrature(n_thickness_points);
+      for (unsigned int q = 0; q < quadrature.size(); ++q)
+        {
+          const auto [rst, dV] = natural_point(element, quadrature, q);
+          const auto u         = element.displacements(rst[0], rst[1], rst[2]);
+          // Diagonal of the consistent mass, row-summed over the nodes: the
+          // translations of node a have |u| = N_a (partition of unity), a
+          // rotation moves the fibre by N_a t h_a / 2.
+          const auto N = ShellElement::shape_values(rst[0], rst[1]);
+          for (unsigned int a = 0; a < ShellElement::n_nodes; ++a)
+            for (unsigned int c = 0; c < ShellElement::dofs_per_node; ++c)
+              {
+                const unsigned int k = a * ShellElement::dofs_per_node + c;
+                mass[k] +=
+                  density * dV * (c < 3 ? N[a] : u[k].norm_square() / N[a]);
+              }
+        }
+      return mass;
+    }
+
+
+
+    Tensor<2, 3>
+    displacement_gradient(const ShellElement  &element,
+                          const ElementValues &values,
+                          const double         r,
+                          const double         s,
+                          const double         t)
+    {
+      const auto   D = element.displacement_derivatives(r, s, t);
+      Tensor<2, 3> natural;
+      for (unsigned int k = 0; k < ShellElement::n_dofs; ++k)
+        natural += values[k] * D[k];
+      return natural * invert(element.jacobian(r, s, t));
+    }
+
+
+
+    SymmetricTensor<2, 3>
+    local_strain(const ShellElement  &element,
+                 const ElementValues &values,
+                 const double         r,
+                 const double         s,
+                 const double         t)
+    {
+      const auto            eps = local_strains(element, r, s, t);
+      SymmetricTensor<2, 3> strain;
+      for (unsigned int k = 0; k < ShellElement::n_dofs; ++k)
+        strain += values[k] * eps[k];
+      return strain;
     }
   } // namespace Shell
 } // namespace meshfrac

@@ -22,8 +22,11 @@
 #include <meshfrac/loading/pressure_history.h>
 #include <meshfrac/material/material_point_state.h>
 #include <meshfrac/postprocess/csv_writer.h>
+#include <meshfrac/shell/mid_surface_locator.h>
 #include <meshfrac/shell/nodal_constraints.h>
+#include <meshfrac/shell/shell_dofs.h>
 #include <meshfrac/shell/shell_elasticity.h>
+#include <meshfrac/shell/solution_series.h>
 #include <meshfrac/solvers/efg_explicit_solver.h>
 #include <meshfrac/solvers/shell_static.h>
 #include <sstream>
@@ -46,12 +49,7 @@ namespace meshfrac
       , dof_handler(triangulation)
     {
       dof_handler.distribute_dofs(fe);
-      element_index.resize(fe.n_dofs_per_cell());
-      for (unsigned int i = 0; i < fe.n_dofs_per_cell(); ++i)
-        {
-          const auto [component, vertex] = fe.system_to_component_index(i);
-          element_index[i] = vertex * ShellElement::dofs_per_node + component;
-        }
+      element_index = Shell::element_dof_order(fe);
     }
 
 
@@ -130,25 +128,16 @@ namespace meshfrac
     std::vector<types::global_dof_index>
     ShellStaticSolver::element_dofs(const CellIterator &cell) const
     {
-      std::vector<types::global_dof_index> cell_dofs(fe.n_dofs_per_cell());
-      typename DoFHandler<2, 3>::active_cell_iterator(&triangulation,
-                                                      cell->level(),
-                                                      cell->index(),
-                                                      &dof_handler)
-        ->get_dof_indices(cell_dofs);
-      std::vector<types::global_dof_index> dofs(ShellElement::n_dofs);
-      for (unsigned int i = 0; i < cell_dofs.size(); ++i)
-        dofs[element_index[i]] = cell_dofs[i];
-      return dofs;
+      return Shell::element_dofs(dof_handler, cell, element_index);
     }
 
 
 
-    std::array<double, ShellElement::n_dofs>
+    Shell::ElementValues
     ShellStaticSolver::element_values(const CellIterator &cell) const
     {
-      const auto                               dofs = element_dofs(cell);
-      std::array<double, ShellElement::n_dofs> values;
+      const auto           dofs = element_dofs(cell);
+      Shell::ElementValues values;
       for (unsigned int k = 0; k < ShellElement::n_dofs; ++k)
         values[k] = solution[dofs[k]];
       return values;
@@ -333,53 +322,7 @@ namespace meshfrac
     std::pair<ShellStaticSolver::CellIterator, Point<2>>
     ShellStaticSolver::locate(const Point<3> &point) const
     {
-      std::pair<CellIterator, Point<2>> best;
-      double distance = std::numeric_limits<double>::max();
-      for (const auto &cell : triangulation.active_cell_iterators())
-        {
-          BoundingBox<3> box = cell->bounding_box();
-          box.extend(cell->diameter());
-          if (!box.point_inside(point))
-            continue;
-          const ShellElement element = model.element(cell);
-          // Gauss-Newton for the closest point of the bilinear surface,
-          // kept in the cell.
-          Point<2> rs;
-          for (unsigned int iteration = 0; iteration < 20; ++iteration)
-            {
-              const Tensor<1, 3> d = element.position(rs[0], rs[1], 0) - point;
-              const Tensor<2, 3> J = element.jacobian(rs[0], rs[1], 0);
-              Tensor<2, 2>       A;
-              Tensor<1, 2>       b;
-              for (unsigned int i = 0; i < 2; ++i)
-                {
-                  for (unsigned int m = 0; m < 3; ++m)
-                    b[i] -= J[m][i] * d[m];
-                  for (unsigned int j = 0; j < 2; ++j)
-                    for (unsigned int m = 0; m < 3; ++m)
-                      A[i][j] += J[m][i] * J[m][j];
-                }
-              const Tensor<1, 2> step = invert(A) * b;
-              for (unsigned int i = 0; i < 2; ++i)
-                rs[i] = std::clamp(rs[i] + step[i], -1., 1.);
-              if (step.norm() < 1e-13)
-                break;
-            }
-          const double gap = element.position(rs[0], rs[1], 0).distance(point);
-          if (gap < distance - 1e-12 * cell->diameter())
-            {
-              distance = gap;
-              best     = {cell, rs};
-            }
-        }
-      if (distance == std::numeric_limits<double>::max())
-        {
-          std::ostringstream message;
-          message << "the point (" << point
-                  << ") is not near the shell mid-surface";
-          throw std::runtime_error(message.str());
-        }
-      return best;
+      return Shell::locate_on_mid_surface(model, point);
     }
 
 
@@ -389,13 +332,8 @@ namespace meshfrac
                                              const Point<2>     &rs,
                                              const double        t) const
     {
-      const ShellElement element = model.element(cell);
-      const auto         D = element.displacement_derivatives(rs[0], rs[1], t);
-      const auto         values = element_values(cell);
-      Tensor<2, 3>       natural;
-      for (unsigned int k = 0; k < ShellElement::n_dofs; ++k)
-        natural += values[k] * D[k];
-      return natural * invert(element.jacobian(rs[0], rs[1], t));
+      return Shell::displacement_gradient(
+        model.element(cell), element_values(cell), rs[0], rs[1], t);
     }
 
 
@@ -405,16 +343,11 @@ namespace meshfrac
                                     const Point<2>     &rs,
                                     const double        t) const
     {
-      const ShellElement element = model.element(cell);
-      const auto         eps = Shell::local_strains(element, rs[0], rs[1], t);
-      const auto         values = element_values(cell);
-      SymmetricTensor<2, 3> strain;
-      for (unsigned int k = 0; k < ShellElement::n_dofs; ++k)
-        strain += values[k] * eps[k];
       return Shell::plane_stress_elasticity(model.section().youngs_modulus,
                                             model.section().poissons_ratio,
                                             model.section().shear_correction) *
-             strain;
+             Shell::local_strain(
+               model.element(cell), element_values(cell), rs[0], rs[1], t);
     }
 
 
@@ -424,66 +357,16 @@ namespace meshfrac
                                       const double       time,
                                       const double       temperature) const
     {
-      const MPI_Comm comm = triangulation.get_communicator();
-      Vector<double> von_mises(triangulation.n_active_cells()),
-        max_principal(triangulation.n_active_cells()),
-        zero(triangulation.n_active_cells()),
-        temperatures(triangulation.n_active_cells());
-      temperatures = temperature;
-      for (const auto &cell : triangulation.active_cell_iterators())
-        if (cell->is_locally_owned())
-          {
-            const unsigned int c = cell->active_cell_index();
-            von_mises[c]         = max_principal[c] =
-              -std::numeric_limits<double>::max();
-            for (const double t : {-1., 0., 1.})
-              {
-                const SymmetricTensor<2, 3> sigma =
-                  local_stress(cell, Point<2>(), t);
-                von_mises[c] =
-                  std::max(von_mises[c], Material::von_mises_stress(sigma));
-                max_principal[c] =
-                  std::max(max_principal[c], eigenvalues(sigma)[0]);
-              }
-          }
-
-      const std::vector<std::string> names = {"displacement",
-                                              "displacement",
-                                              "displacement",
-                                              "rotation_alpha",
-                                              "rotation_beta"};
-      std::vector<DataComponentInterpretation::DataComponentInterpretation>
-        interpretation(
-          3, DataComponentInterpretation::component_is_part_of_vector);
-      interpretation.resize(5,
-                            DataComponentInterpretation::component_is_scalar);
-      std::vector<std::string> velocity_names = {
-        "velocity", "velocity", "velocity", "rate_alpha", "rate_beta"};
-      const Vector<double> no_velocity(solution.size());
-
-      DataOut<2, 3> data_out;
-      data_out.attach_dof_handler(dof_handler);
-      data_out.add_data_vector(solution,
-                               names,
-                               DataOut<2, 3>::type_dof_data,
-                               interpretation);
-      data_out.add_data_vector(no_velocity,
-                               velocity_names,
-                               DataOut<2, 3>::type_dof_data,
-                               interpretation);
-      data_out.add_data_vector(von_mises, "effective_stress");
-      data_out.add_data_vector(max_principal, "max_principal_stress");
-      data_out.add_data_vector(zero, "equivalent_plastic_strain");
-      data_out.add_data_vector(temperatures, "temperature");
-      data_out.add_data_vector(zero, "damage");
-      data_out.build_patches();
-      const std::string record = data_out.write_vtu_with_pvtu_record(
-        directory + "/", "solution", 0, comm, 4);
-      if (Utilities::MPI::this_mpi_process(comm) == 0)
-        {
-          std::ofstream pvd(directory + "/solution.pvd");
-          DataOutBase::write_pvd_record(pvd, {{time, record}});
-        }
+      const Shell::CellFields fields = Shell::elastic_cell_fields(
+        model,
+        Shell::plane_stress_elasticity(model.section().youngs_modulus,
+                                       model.section().poissons_ratio,
+                                       model.section().shear_correction),
+        [this](const CellIterator &cell) { return element_values(cell); },
+        temperature);
+      Shell::SolutionSeries(directory, triangulation.get_communicator())
+        .write(
+          time, dof_handler, solution, Vector<double>(solution.size()), fields);
     }
   } // namespace Solvers
 } // namespace meshfrac

@@ -8,6 +8,7 @@
 #include <deal.II/lac/vector.h>
 #include <functional>
 #include <meshfrac/shell/shell_element.h>
+#include <vector>
 
 namespace meshfrac
 {
@@ -56,6 +57,22 @@ namespace meshfrac
     element_volume(const ShellElement &element,
                    unsigned int        n_thickness_points);
 
+    /// A mid-surface integration point of a shell element.
+    struct SurfacePoint
+    {
+      dealii::Point<3> position;
+      /// Unit normal, oriented along the directors.
+      dealii::Tensor<1, 3> normal;
+      /// Area weight |g_r x g_s| w.
+      double area;
+      /// The displacement of each degree of freedom there.
+      ShellElement::PerDof<dealii::Tensor<1, 3>> displacements;
+    };
+
+    /// The 2 x 2 Gauss points of @p element's mid-surface (t = 0).
+    std::vector<SurfacePoint>
+    surface_points(const ShellElement &element);
+
     /**
      * The consistent nodal forces f_k = int_A u_k . q dA of the mid-surface
      * load @p load (2 x 2 Gauss points on the mid-surface t = 0, dA =
@@ -63,6 +80,43 @@ namespace meshfrac
      */
     dealii::Vector<double>
     element_surface_load(const ShellElement &element, const SurfaceLoad &load);
+
+    /**
+     * The row-sum lumped (diagonal) mass of @p element with density
+     * @p density: int rho N_a dV for the translations of node a, and the
+     * rotary inertia int rho N_a (t h_a / 2)^2 dV (rho h^3 / 12 per unit
+     * area on a flat element) for its two rotations, integrated like
+     * element_stiffness().
+     */
+    dealii::Vector<double>
+    element_lumped_mass(const ShellElement &element,
+                        double              density,
+                        unsigned int        n_thickness_points);
+
+    /// The values of the element degrees of freedom (ShellElement's order).
+    using ElementValues = ShellElement::PerDof<double>;
+
+    /**
+     * The displacement gradient Grad u at (r, s, t) of @p element for the
+     * degree-of-freedom values @p values (t = 0: the mid-surface).
+     */
+    dealii::Tensor<2, 3>
+    displacement_gradient(const ShellElement  &element,
+                          const ElementValues &values,
+                          double               r,
+                          double               s,
+                          double               t);
+
+    /**
+     * The MITC4 strain in the local frame (local_strains()) at (r, s, t) of
+     * @p element for the degree-of-freedom values @p values.
+     */
+    dealii::SymmetricTensor<2, 3>
+    local_strain(const ShellElement  &element,
+                 const ElementValues &values,
+                 double               r,
+                 double               s,
+                 double               t);
   } // namespace Shell
 } // namespace meshfrac
 

@@ -177,7 +177,7 @@ namespace meshfrac
       element_dofs(const CellIterator &cell) const;
 
       /// The solution values of @p cell in ShellElement's order.
-      std::array<double, Shell::ShellElement::n_dofs>
+      Shell::ElementValues
       element_values(const CellIterator &cell) const;
 
       const dealii::Triangulation<2, 3> &triangulation;
