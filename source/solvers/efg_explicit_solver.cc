@@ -7,12 +7,11 @@
 #include <meshfrac/fracture/crack_statistics.h>
 #include <meshfrac/fracture/fracture_model.h>
 #include <meshfrac/postprocess/crack_output.h>
-#include <meshfrac/postprocess/csv_writer.h>
 #include <meshfrac/postprocess/patch_series.h>
-#include <meshfrac/postprocess/progress_reporter.h>
 #include <meshfrac/solvers/central_difference.h>
 #include <meshfrac/solvers/efg_explicit_solver.h>
 #include <meshfrac/solvers/efg_explicit_system.h>
+#include <meshfrac/solvers/explicit_run.h>
 #include <stdexcept>
 
 namespace meshfrac
@@ -219,7 +218,6 @@ namespace meshfrac
       const bool     root     = Utilities::MPI::this_mpi_process(comm) == 0;
       const auto    &geometry = parameters.geometry;
       const double   end_time = parameters.solver.end_time;
-      const auto    &dynamics = parameters.explicit_dynamics;
 
       // The obstacles of the visibility criterion: the notch slot (if
       // EFG/Visibility is on) and the crack facets of the fracture model.
@@ -291,88 +289,51 @@ namespace meshfrac
                                                geometry.notch_end() :
                                                0.5 * geometry.tube_length;
 
-      Postprocess::CsvWriter   statistics(directory + "/statistics.csv",
-                                        {"time",
-                                           "step",
-                                           "dt",
-                                           "kinetic_energy",
-                                           "internal_energy",
-                                           "plastic_work",
-                                           "external_work",
-                                           "broken_bonds",
-                                           "fragments",
-                                           "energy_error",
-                                           "crack_facets",
-                                           "crack_area",
-                                           "crack_upstream",
-                                           "crack_downstream",
-                                           "crack_angle"},
-                                        comm);
-      std::vector<std::string> gauge_columns = {"time"};
-      for (const auto &gauge : parameters.output.gauge_points)
-        gauge_columns.push_back(gauge.name);
-      Postprocess::CsvWriter        gauge_file(directory + "/gauges.csv",
-                                        gauge_columns,
-                                        comm);
-      Postprocess::ProgressReporter progress(out,
-                                             root,
-                                             end_time,
-                                             dynamics.progress_interval);
-
-      CentralDifference::Settings settings;
-      settings.end_time           = end_time;
-      settings.courant_factor     = dynamics.courant_factor;
-      settings.energy_error_limit = dynamics.energy_error_limit;
-      CentralDifference integrator(system, settings);
-
-      double                    next_statistics = 0, next_output = 0;
-      double                    last_output_time = -1, last_row_time = -1;
-      const DistributedVector  *velocity  = nullptr;
-      const EnergyBalance      *energy    = nullptr;
-      unsigned int              last_step = 0;
-      double                    last_time = 0, last_dt = 0;
       std::uint64_t             broken_bonds = 0;
       unsigned int              fragments    = 1;
       Fracture::CrackStatistics crack;
 
-      // Fracture state of the statistics (collective).
-      const auto measure_fracture = [&]() {
+      ExplicitLoopHooks hooks;
+      hooks.after_step = [&](const CentralDifference::StepInfo &info) {
         if (!fracture)
           return;
+        const bool first = fracture->facets().empty();
+        if (fracture->evaluate(info.step, info.time) > 0 && first && root)
+          {
+            const auto &facet = fracture->facets().front();
+            out << "meshfrac: fracture: first failure at t = " << info.time
+                << " s, step " << info.step << ", x = " << facet.centre[0]
+                << " m, angle "
+                << std::atan2(facet.centre[2], facet.centre[1]) * 180 / M_PI
+                << " deg, radius "
+                << std::hypot(facet.centre[1], facet.centre[2]) << " m\n";
+          }
+      };
+      hooks.fracture_columns = [&]() {
+        FractureColumns columns;
+        if (!fracture)
+          return columns;
         broken_bonds = fracture->bonds().n_broken_bonds();
         fragments    = fracture->n_fragments();
         crack        = Fracture::CrackStatistics::measure(fracture->facets(),
                                                    notch_start,
                                                    notch_end);
+        columns.broken_bonds     = broken_bonds;
+        columns.fragments        = fragments;
+        columns.crack_facets     = fracture->facets().size();
+        columns.crack_area       = crack.area;
+        columns.crack_upstream   = crack.upstream;
+        columns.crack_downstream = crack.downstream;
+        columns.crack_angle      = crack.angle_degrees;
+        return columns;
       };
-      const auto write_row =
-        [&](const double time, const unsigned int step, const double dt) {
-          measure_fracture();
-          statistics.add_row({time,
-                              double(step),
-                              dt,
-                              energy->kinetic,
-                              energy->internal,
-                              energy->plastic,
-                              energy->external,
-                              double(broken_bonds),
-                              double(fragments),
-                              energy->relative_error(),
-                              fracture ? double(fracture->facets().size()) : 0.,
-                              crack.area,
-                              crack.upstream,
-                              crack.downstream,
-                              crack.angle_degrees});
-          std::vector<double> row = {time};
-          for (const double e :
-               gauges.hoop_strains(system.ghosted_displacement()))
-            row.push_back(e);
-          gauge_file.add_row(row);
-          last_row_time = time;
-        };
-      const auto write_output = [&](const double time) {
+      hooks.gauge_strains = [&]() {
+        return gauges.hoop_strains(system.ghosted_displacement());
+      };
+      hooks.write_output = [&](const double             time,
+                               const DistributedVector &velocity) {
         solution.write(time,
-                       *velocity,
+                       velocity,
                        fracture ? fracture->bonds().damage() :
                                   std::vector<double>(
                                     system.particles().n_locally_owned(), 0.));
@@ -381,88 +342,20 @@ namespace meshfrac
             const auto [facets, displacements] = fracture->owned_facets();
             crack_output.write(time, facets, displacements);
           }
-        last_output_time = time;
       };
+      const ExplicitLoopResult result =
+        run_explicit_loop(system, parameters, directory, hooks, out);
+      const EnergyBalance *energy = &result.energy;
+      const double         wall   = result.wall_time;
+      const auto           steps  = result.steps;
 
-      Timer loop_timer(comm, true);
-      try
-        {
-          integrator.run([&](const CentralDifference::StepInfo &info) {
-            velocity  = &info.velocity;
-            energy    = &info.energy;
-            last_step = info.step;
-            last_time = info.time;
-            last_dt   = info.time_step;
-            if (fracture)
-              {
-                const bool first = fracture->facets().empty();
-                if (fracture->evaluate(info.step, info.time) > 0 && first &&
-                    root)
-                  {
-                    const auto &facet = fracture->facets().front();
-                    out << "meshfrac: fracture: first failure at t = "
-                        << info.time << " s, step " << info.step
-                        << ", x = " << facet.centre[0] << " m, angle "
-                        << std::atan2(facet.centre[2], facet.centre[1]) * 180 /
-                             M_PI
-                        << " deg, radius "
-                        << std::hypot(facet.centre[1], facet.centre[2])
-                        << " m\n";
-                  }
-              }
-            const bool   last  = info.time >= end_time * (1 - 1e-12);
-            const double slack = 1e-9 * end_time;
-            if (info.time >= next_statistics - slack || last)
-              {
-                write_row(info.time, info.step, info.time_step);
-                next_statistics = info.time + dynamics.statistics_interval;
-              }
-            if (info.step == 0 || last ||
-                (dynamics.output_interval > 0 &&
-                 info.time >= next_output - slack))
-              {
-                write_output(info.time);
-                next_output = info.time + dynamics.output_interval;
-              }
-            progress.report(info.step,
-                            info.time,
-                            info.time_step,
-                            info.energy.relative_error(),
-                            last);
-          });
-        }
-      catch (const std::exception &)
-        {
-          // The instability guard: a final row and output of the state at
-          // which the run stopped, then the diagnostic.
-          if (energy != nullptr)
-            {
-              if (last_row_time != last_time)
-                write_row(last_time, last_step, last_dt);
-              if (last_output_time != last_time)
-                write_output(last_time);
-            }
-          throw;
-        }
-      loop_timer.stop();
-
-      const double wall  = loop_timer.wall_time();
-      const auto   steps = integrator.n_steps();
-      summary.set("analysis", "explicit dynamics");
-      summary.set("n_mpi_ranks", Utilities::MPI::n_mpi_processes(comm));
+      add_explicit_summary(summary, result, double(n_particles));
       summary.set("n_particles", static_cast<std::int64_t>(n_particles));
       summary.set("n_quadrature_points", static_cast<std::int64_t>(n_points));
       summary.set("n_cells",
                   static_cast<std::int64_t>(
                     triangulation.n_global_active_cells()));
       summary.set("material_volume", volume);
-      summary.set("steps", static_cast<std::int64_t>(steps));
-      summary.set("end_time", last_time);
-      summary.set("kinetic_energy", energy->kinetic);
-      summary.set("internal_energy", energy->internal);
-      summary.set("plastic_work", energy->plastic);
-      summary.set("external_work", energy->external);
-      summary.set("energy_error", energy->relative_error());
       summary.set("broken_bonds", static_cast<std::int64_t>(broken_bonds));
       summary.set("fragments", static_cast<std::int64_t>(fragments));
       if (fracture)
@@ -483,13 +376,10 @@ namespace meshfrac
                             M_PI);
             }
         }
-      summary.set("wall_time_s", wall);
       summary.set("time_internal_force_s",
                   Utilities::MPI::max(system.internal_force_time(), comm));
       summary.set("time_material_update_s",
                   Utilities::MPI::max(system.material_update_time(), comm));
-      summary.set("particle_steps_per_second",
-                  wall > 0 ? double(n_particles) * steps / wall : 0.);
       if (root)
         out << "meshfrac: " << steps << " steps in " << std::setprecision(4)
             << wall << " s: " << double(n_particles) * steps / wall
