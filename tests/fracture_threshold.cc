@@ -11,6 +11,13 @@
 //
 // - critical stress sigma_m / 0.9: not a single bond breaks;
 // - critical stress sigma_m / 1.1: bonds break (the criterion is live).
+//
+// The same for the Mindlin shell reference (Solver/Method = Mindlin shell)
+// and its element erosion (statistics.csv's broken_bonds column holds the
+// eroded elements): its mid-surface carries the pressure's resultant
+// p a / R, so its membrane hoop stress is p a / h as well, and the
+// criterion is evaluated at every through-thickness point (the bending
+// stresses of the axially fixed, radially free section stay below 1%).
 
 #include "explicit_test_tools.h"
 #include "tests.h"
@@ -32,11 +39,13 @@ main(int argc, char **argv)
   const double period  = 2 * M_PI * R / std::sqrt(E / rho);
   const double sigma_m = p * a / h;
 
-  const auto broken_bonds = [&](const double load_fraction) {
+  const auto broken_bonds = [&](const double       load_fraction,
+                                const std::string &method) {
     std::ostringstream fracture;
     fracture << std::setprecision(17) << "subsection Fracture\n"
              << "  set Critical stress factor = "
-             << sigma_m / load_fraction / yield << "\nend\n";
+             << sigma_m / load_fraction / yield << "\nend\n"
+             << "subsection Solver\n  set Method = " << method << "\nend\n";
     meshfrac_test::run_meshfrac(
       meshfrac_test::tube_section_input(
         p, "elastic", 4.5 * period, "fixed ends", 4 * period) +
@@ -46,10 +55,16 @@ main(int argc, char **argv)
   };
 
   log << "mean hoop stress p a / h [MPa]: " << sigma_m / 1e6 << '\n';
-  const double below = broken_bonds(0.9);
-  log << "broken bonds at 0.9 x the critical stress: " << below << '\n';
-  log.check(below == 0, "no bond breaks below the threshold");
-  const double above = broken_bonds(1.1);
-  log.check(above > 0, "bonds break at 1.1 x the critical stress");
+  for (const std::string method : {"EFG", "Mindlin shell"})
+    {
+      const std::string what =
+        method == "EFG" ? "broken bonds" : "eroded elements";
+      const double below = broken_bonds(0.9, method);
+      log << method << ": " << what
+          << " at 0.9 x the critical stress: " << below << '\n';
+      log.check(below == 0, "nothing breaks below the threshold");
+      const double above = broken_bonds(1.1, method);
+      log.check(above > 0, what + " at 1.1 x the critical stress");
+    }
   return log.status();
 }
