@@ -13,11 +13,11 @@
 //   traction and is not);
 // - the same problem rotated by 30 degrees about the oblique axis (1, 2, 3):
 //   the bond network is the same (exactly: bonds are rotation invariant);
-//   the broken-bond count and the path are NOT yet asserted - measured: 81
-//   instead of 97 broken bonds (16%) and one failed point 2.3 spacings off
-//   the line (doc/fracture.md: the crack front of this coarse plate
-//   advances by few, partly disconnected facets, so that round-off of the
-//   rotation changes which points fail first).
+//   the crack grows as far (within one spacing) along the rotated line
+//   (within one spacing), with facets normal to the load, and breaks as
+//   many bonds within 10%: the crack front advances by whole facets of
+//   about 8 bonds each (5% of the count), and round-off of the rotation
+//   may decide which of two equally loaded points fails first.
 //
 // Same output on 1 and 2 ranks: the facets are gathered and sorted by
 // position, bond breaking is geometric.
@@ -38,6 +38,9 @@ main(int argc, char **argv)
   const meshfrac_test::PlateSetup setup;
   const double                    h = setup.spacing();
 
+  // The path of a run: growth, largest distance from the line (both in
+  // spacings) and largest facet tilt; printed to the log if @p name is not
+  // empty.
   const auto path_summary = [&](const meshfrac_test::PlateResult &result,
                                 const std::string                &name) {
     double deviation = 0, tip = setup.crack_length, tilt = 0;
@@ -51,14 +54,16 @@ main(int argc, char **argv)
           std::max(tilt,
                    std::acos(std::min(1., std::abs(result.normals[f][1]))));
       }
-    log << name << ": " << result.bonds << " bonds, " << result.broken_bonds
-        << " broken, " << result.centres.size() << " failed points"
-        << std::setprecision(2)
-        << "\n  crack growth / spacing: " << (tip - setup.crack_length) / h
-        << "\n  largest distance of a failed point from the symmetry line "
-           "/ spacing: "
-        << deviation / h << "\n  largest facet tilt from the load axis [deg]: "
-        << tilt * 180 / M_PI << '\n';
+    if (!name.empty())
+      log << name << ": " << result.bonds << " bonds, " << result.broken_bonds
+          << " broken, " << result.centres.size() << " failed points"
+          << std::setprecision(2)
+          << "\n  crack growth / spacing: " << (tip - setup.crack_length) / h
+          << "\n  largest distance of a failed point from the symmetry line "
+             "/ spacing: "
+          << deviation / h
+          << "\n  largest facet tilt from the load axis [deg]: "
+          << tilt * 180 / M_PI << '\n';
     return std::make_tuple((tip - setup.crack_length) / h, deviation / h, tilt);
   };
 
@@ -80,12 +85,29 @@ main(int argc, char **argv)
               again.centres.size() == reference.centres.size(),
             "an identical run breaks the same bonds");
 
-  // The rotated run's crack is not compared (see above): its broken-bond
-  // count even differs by one between 1 and 2 ranks (round-off decides
-  // which of two equally loaded points fails first).
+  // The rotated run: its counts are printed to stdout only (round-off of
+  // the rotation may decide which of two equally loaded points fails first,
+  // also between 1 and 2 ranks).
   const auto rotated =
     meshfrac_test::run_edge_cracked_plate(setup, oblique, M_PI / 6);
   log.check(rotated.bonds == reference.bonds,
             "rotation keeps the bond network");
+  const auto [rotated_growth, rotated_deviation, rotated_tilt] =
+    path_summary(rotated, "");
+  const double bond_difference =
+    std::abs(double(rotated.broken_bonds) - double(reference.broken_bonds)) /
+    reference.broken_bonds;
+  std::cout << "rotated plate: " << rotated.broken_bonds << " broken bonds ("
+            << reference.broken_bonds << " unrotated), "
+            << rotated.centres.size() << " failed points, growth "
+            << rotated_growth << ", deviation " << rotated_deviation
+            << " spacings, tilt " << rotated_tilt * 180 / M_PI << " deg\n";
+  log.check(std::abs(rotated_growth - growth) <= 1,
+            "the rotated crack grows as far (within one spacing)");
+  log.check(rotated_deviation <= 1,
+            "the rotated path is the rotated line (within one spacing)");
+  log.check(rotated_tilt < M_PI / 6, "rotated facets normal to the load");
+  log.check(bond_difference <= 0.1,
+            "the rotated run breaks as many bonds (within 10%)");
   return log.status();
 }

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 #include <meshfrac/fracture/crack_facet.h>
 
@@ -42,6 +43,23 @@ namespace meshfrac
       for (unsigned int v = 0; v < n_vertices; ++v)
         result[v] = {{centre, corners[v], corners[(v + 1) % n_vertices]}};
       return result;
+    }
+
+
+
+    std::vector<std::array<Point<3>, 3>>
+    bridge_triangles(const CrackFacet &host, const CrackFacet &facet)
+    {
+      Tensor<1, 3> along = facet.centre - host.centre;
+      along -= (along * host.normal) * host.normal;
+      const double length = along.norm();
+      if (!(length > 1e-12 * host.radius))
+        return {};
+      const Tensor<1, 3> across = std::min(host.radius, facet.radius) *
+                                  cross_product_3d(host.normal, along / length);
+      const Point<3> a0 = host.centre + across, a1 = host.centre - across;
+      const Point<3> b0 = facet.centre + across, b1 = facet.centre - across;
+      return {{{a0, a1, b1}}, {{a0, b1, b0}}};
     }
   } // namespace Fracture
 } // namespace meshfrac

@@ -65,6 +65,10 @@ namespace meshfrac
       , visibility(visibility)
     {
       bond_network.build(system.neighbour_search(), visibility);
+      std::vector<std::pair<Point<3>, unsigned int>> points;
+      for (unsigned int q = 0; q < system.n_local_points(); ++q)
+        points.emplace_back(system.reference_point(q), q);
+      point_tree = pack_rtree(points);
       for (unsigned int i = 0; i < system.particles().n_locally_owned(); ++i)
         particle_masses.push_back(system.particle_mass(i));
     }
@@ -92,7 +96,7 @@ namespace meshfrac
 
 
     bool
-    FractureModel::shielded(Point<3> &x) const
+    FractureModel::shielded(Point<3> &x, unsigned int &host) const
     {
       // Within the shielding distance of a facet a failure counts only as an
       // extension of that crack: close to the facet's plane, and then its
@@ -102,8 +106,8 @@ namespace meshfrac
       const double   reach = parameters.shielding_factor * max_facet_radius;
       BoundingBox<3> box(std::make_pair(x, x));
       box.extend(reach);
-      double       nearest = std::numeric_limits<double>::max();
-      unsigned int host    = numbers::invalid_unsigned_int;
+      double nearest = std::numeric_limits<double>::max();
+      host           = numbers::invalid_unsigned_int;
       for (auto it = facet_tree.qbegin(bgi::intersects(box));
            it != facet_tree.qend();
            ++it)
@@ -126,6 +130,26 @@ namespace meshfrac
           x -= ((x - facet.centre) * facet.normal) * facet.normal;
         }
       return false;
+    }
+
+
+
+    void
+    FractureModel::deactivate_points_on(const CrackFacet &facet)
+    {
+      BoundingBox<3> box(std::make_pair(facet.centre, facet.centre));
+      box.extend(facet.radius);
+      for (auto it = point_tree.qbegin(bgi::intersects(box));
+           it != point_tree.qend();
+           ++it)
+        {
+          const Tensor<1, 3> d      = it->first - facet.centre;
+          const double       normal = d * facet.normal;
+          if (system.is_active(it->second) &&
+              std::abs(normal) <= band_factor * facet.radius &&
+              (d - normal * facet.normal).norm() <= facet.radius)
+            system.deactivate(it->second);
+        }
     }
 
 
@@ -230,8 +254,9 @@ namespace meshfrac
       std::vector<BoundingBox<3>> regions;
       for (const auto &record : candidates)
         {
-          Point<3> x(record[1], record[2], record[3]);
-          if (shielded(x))
+          Point<3>     x(record[1], record[2], record[3]);
+          unsigned int host;
+          if (shielded(x, host))
             continue;
           CrackFacet facet;
           facet.centre = x;
@@ -243,6 +268,10 @@ namespace meshfrac
           BoundingBox<3> box(std::make_pair(x, x));
           for (const auto &triangle : facet.triangles())
             box.merge_with(visibility.add_facet(triangle));
+          if (host != numbers::invalid_unsigned_int)
+            for (const auto &triangle :
+                 bridge_triangles(all_facets[host], facet))
+              box.merge_with(visibility.add_facet(triangle));
           regions.push_back(box);
           facet_tree.insert(std::make_pair(x, all_facets.size()));
           max_facet_radius = std::max(max_facet_radius, facet.radius);
@@ -253,6 +282,7 @@ namespace meshfrac
                    numbers::invalid_unsigned_int);
           if (mine)
             system.deactivate(local_point_of_facet.back());
+          deactivate_points_on(facet);
         }
       if (regions.empty())
         return 0;

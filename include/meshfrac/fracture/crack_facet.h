@@ -4,6 +4,7 @@
 #include <array>
 #include <deal.II/base/point.h>
 #include <deal.II/base/tensor.h>
+#include <vector>
 
 namespace meshfrac
 {
@@ -37,6 +38,17 @@ namespace meshfrac
       std::array<std::array<dealii::Point<3>, 3>, n_vertices>
       triangles() const;
     };
+
+    /**
+     * The strip that connects @p facet to the facet @p host of the crack it
+     * extends (both in the host's plane): the rectangle from the host's
+     * centre to the facet's centre, as wide as the smaller facet's
+     * diameter, as two triangles. Without it two discs leave gaps (the
+     * discs do not tile a plane), through which particles on both sides of
+     * the crack still see each other. Empty if the centres coincide.
+     */
+    std::vector<std::array<dealii::Point<3>, 3>>
+    bridge_triangles(const CrackFacet &host, const CrackFacet &facet);
   } // namespace Fracture
 } // namespace meshfrac
 

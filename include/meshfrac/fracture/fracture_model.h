@@ -111,10 +111,23 @@ namespace meshfrac
       }
 
     private:
-      /// Is a failure at @p x shielded by an existing crack? If not, and it
-      /// extends a crack, @p x is moved into that crack's plane.
+      /**
+       * Is a failure at @p x shielded by an existing crack? If not, and it
+       * extends a crack, @p x is moved into that crack's plane and @p host
+       * is the index of the nearest facet of that crack (else invalid).
+       */
       bool
-      shielded(dealii::Point<3> &x) const;
+      shielded(dealii::Point<3> &x, unsigned int &host) const;
+
+      /**
+       * Deactivate the active local points on @p facet: inside its disc and
+       * within the band of its plane in which shielded points may fail.
+       * Such points lie on the crack surface; their supports are not cut
+       * (a segment that starts on the facet does not cross it), so they
+       * would hold the faces together.
+       */
+      void
+      deactivate_points_on(const CrackFacet &facet);
 
       /// The critical value of local point @p q: scattered if asked.
       double
@@ -134,6 +147,8 @@ namespace meshfrac
       std::vector<CrackFacet>           all_facets;
       /// The facet centres, for shielded().
       dealii::RTree<std::pair<dealii::Point<3>, unsigned int>> facet_tree;
+      /// The local points (reference positions), for deactivate_points_on().
+      dealii::RTree<std::pair<dealii::Point<3>, unsigned int>> point_tree;
       double max_facet_radius = 0;
       /// For every facet: its failed point on this rank, or invalid.
       std::vector<unsigned int> local_point_of_facet;
