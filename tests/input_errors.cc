@@ -149,6 +149,17 @@ main(int argc, char **argv)
                   "end\n" +
                     mesh_only,
                   "Fracture/Critical value scatter = 1.5 must be in [0, 1)");
+  check_bad_input(log,
+                  "nodal_with_fracture",
+                  "subsection EFG\n  set Integration = particles\nend\n" +
+                    mesh_only,
+                  "Fracture/Enable = true needs EFG/Integration = cell Gauss");
+  check_bad_input(log,
+                  "negative_stabilisation",
+                  "subsection EFG\n  set Stabilisation factor = -1\nend\n" +
+                    mesh_only,
+                  "The entry value -1 for the entry named Stabilisation "
+                  "factor does not match the given pattern");
 
   // A missing file.
   {

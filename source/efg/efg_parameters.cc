@@ -154,10 +154,6 @@ namespace meshfrac
       require_input(solver_tolerance > 0 && solver_tolerance < 1,
                     describe_entry("EFG/Solver tolerance", solver_tolerance) +
                       " must lie in (0, 1)");
-      require_input(stabilisation_factor >= 0,
-                    describe_entry("EFG/Stabilisation factor",
-                                   stabilisation_factor) +
-                      " must not be negative");
       require_input(particle_placement == "mesh vertices" ||
                       particle_placement == "cell centres",
                     "EFG/Particle placement = " + particle_placement +
