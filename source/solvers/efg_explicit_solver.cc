@@ -345,9 +345,8 @@ namespace meshfrac
       };
       const ExplicitLoopResult result =
         run_explicit_loop(system, parameters, directory, hooks, out);
-      const EnergyBalance *energy = &result.energy;
-      const double         wall   = result.wall_time;
-      const auto           steps  = result.steps;
+      const double wall  = result.wall_time;
+      const auto   steps = result.steps;
 
       add_explicit_summary(summary, result, double(n_particles));
       summary.set("n_particles", static_cast<std::int64_t>(n_particles));
@@ -383,9 +382,9 @@ namespace meshfrac
       if (root)
         out << "meshfrac: " << steps << " steps in " << std::setprecision(4)
             << wall << " s: " << double(n_particles) * steps / wall
-            << " particle-steps/s, energy error " << energy->relative_error()
-            << ", " << broken_bonds << " broken bonds, " << fragments
-            << " fragments\n";
+            << " particle-steps/s, energy error "
+            << result.energy.relative_error() << ", " << broken_bonds
+            << " broken bonds, " << fragments << " fragments\n";
     }
   } // namespace Solvers
 } // namespace meshfrac

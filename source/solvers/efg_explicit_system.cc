@@ -620,10 +620,11 @@ namespace meshfrac
     EFGExplicitSystem::rebuild_near(const std::vector<BoundingBox<3>> &regions,
                                     const double conditioning_ratio)
     {
+      Assert(stabilisation == 0,
+             ExcMessage("The stabilised nodal integration does not support "
+                        "cracks (fracture needs cell Gauss points)"));
       const unsigned int n_rebuilt = cells.update(regions);
       faces.update(regions);
-      if (stabilisation > 0)
-        initialize_stabilisation();
       if (u_ghosted.size() > 0)
         deformation_gradients(cells, u_ghosted, F_old);
       for (unsigned int q = 0; q < cells.n_points(); ++q)
