@@ -152,7 +152,10 @@ namespace meshfrac
 
       ExplicitLoopHooks hooks;
       hooks.after_step = [&](const CentralDifference::StepInfo &info) {
-        if (!parameters.fracture.enable)
+        // The criterion every Fracture/Evaluation interval steps, as the
+        // EFG fracture model evaluates it.
+        if (!parameters.fracture.enable ||
+            info.step % parameters.fracture.evaluation_interval != 0)
           return;
         const unsigned long long before = eroded;
         eroded += Utilities::MPI::sum<unsigned long long>(
