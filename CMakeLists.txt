@@ -53,12 +53,15 @@ target_include_directories(meshfrac_library SYSTEM PUBLIC ${GMSH_INCLUDE_DIR})
 target_link_libraries(meshfrac_library Eigen3::Eigen ${GMSH_LIBRARY})
 deal_ii_setup_target(meshfrac_library)
 # The kernels of the explicit step (gather, scatter, material update) run
-# 10^4 - 10^5 times per study: -O3 (vectorisation) on top of deal.II's -O2
+# 10^4 - 10^5 times per study: -O3 (vectorisation) on top of deal.II's -O2,
+# and -fno-semantic-interposition so that the per-point helpers of these
+# files are inlined instead of called through the PLT of the shared library
 # (benchmarks/explicit_throughput measures the gain).
 set_source_files_properties(
   ${CMAKE_SOURCE_DIR}/source/solvers/efg_explicit_system.cc
   ${CMAKE_SOURCE_DIR}/source/material/hypoelastic_model.cc
-  PROPERTIES COMPILE_OPTIONS "$<$<CONFIG:Release>:-O3>")
+  PROPERTIES COMPILE_OPTIONS
+  "$<$<CONFIG:Release>:-O3;-fno-semantic-interposition>")
 
 # Thin executables: one per file in source/main/.
 file(GLOB MESHFRAC_MAINS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/source/main/*.cc)

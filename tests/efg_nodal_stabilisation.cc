@@ -16,6 +16,9 @@
 //   (ratio below 0.35 on halving h, 0.25 expected), and so does the energy
 //   the stabilisation adds (z_J = O(k h^2): alpha h^2 / c^2 relative).
 //   The Gauss-point values are printed for comparison.
+// The stabilisation runs over the default 12 nearest particles of each
+// support (EFG/Stabilisation neighbours) and over the whole support: both
+// pass the same checks.
 // Same output on 1 and 2 ranks.
 
 #include "efg_system_test_tools.h"
@@ -42,12 +45,15 @@ namespace
   energy(const parallel::distributed::Triangulation<3> &tria,
          const std::string                             &integration,
          const double                                   stabilisation,
-         const Field                                   &field)
+         const Field                                   &field,
+         const unsigned int                             neighbours =
+           EFG::EFGParameters().stabilisation_neighbours)
   {
     EFG::EFGParameters efg;
-    efg.integration          = integration;
-    efg.stabilisation_factor = stabilisation;
-    const auto system        = meshfrac_test::make_elastic_system(tria, efg);
+    efg.integration              = integration;
+    efg.stabilisation_factor     = stabilisation;
+    efg.stabilisation_neighbours = neighbours;
+    const auto system = meshfrac_test::make_elastic_system(tria, efg);
     Solvers::DistributedVector u, v, f_int, f_ext;
     for (auto *vector : {&u, &v, &f_int, &f_ext})
       system->initialize_vector(*vector);
@@ -88,7 +94,7 @@ main(int argc, char **argv)
   const double exact_bending = 0.5 * M * k * k * volume * c * c / 12;
 
   log << std::fixed << std::setprecision(4);
-  std::vector<double> added, error;
+  std::vector<double> added, error, error_whole;
   for (const unsigned int n : {4u, 8u})
     {
       parallel::distributed::Triangulation<3> tria(MPI_COMM_WORLD);
@@ -97,31 +103,40 @@ main(int argc, char **argv)
                                                 Point<3>(0, 0, 0),
                                                 Point<3>(L, c, c));
       log << n << " cells through the thickness:\n";
-      std::array<double, 3> W{};
+      std::array<double, 4> W{};
       for (const auto &[name, field, exact] :
            {std::make_tuple("uniform stretch", stretch, exact_stretch),
             std::make_tuple("bending", bending, exact_bending)})
         {
           W = {{energy(tria, "cell Gauss", 0, field) / exact,
                 energy(tria, "particles", 0, field) / exact,
-                energy(tria, "particles", 0.1, field) / exact}};
+                energy(tria, "particles", 0.1, field) / exact,
+                energy(tria, "particles", 0.1, field, 0) / exact}};
           log << "  " << name << ": W / W_exact Gauss " << W[0] << ", nodal "
-              << W[1] << ", nodal stabilised " << W[2] << '\n';
+              << W[1] << ", nodal stabilised " << W[2]
+              << " (over the whole support " << W[3] << ")\n";
           if (exact == exact_stretch)
             log.check(std::abs(W[0] - 1) < 1e-5 &&
                         std::abs(W[1] / W[0] - 1) < 1e-9 &&
-                        std::abs(W[2] / W[0] - 1) < 1e-9,
+                        std::abs(W[2] / W[0] - 1) < 1e-9 &&
+                        std::abs(W[3] / W[0] - 1) < 1e-9,
                       "both integrations are exact for a linear field, the "
                       "stabilisation does not feel it");
         }
       // W holds the bending ratios now.
       added.push_back(W[2] - W[1]);
       error.push_back(W[2] - 1);
+      error_whole.push_back(W[3] - 1);
     }
   log << "stabilised nodal bending energy error: " << error[0] << ", "
       << error[1] << " (ratio " << error[1] / error[0] << ")\n";
   log.check(error[1] / error[0] < 0.35,
             "the stabilised nodal bending energy converges like h^2");
+  log << "the same, stabilisation over the whole support: " << error_whole[0]
+      << ", " << error_whole[1] << " (ratio " << error_whole[1] / error_whole[0]
+      << ")\n";
+  log.check(error_whole[1] / error_whole[0] < 0.35,
+            "over the whole support too");
   log << "stabilisation energy in bending / W_exact: " << added[0] << ", "
       << added[1] << " (ratio " << added[1] / added[0] << ")\n";
   log.check(added[1] / added[0] < 0.35,

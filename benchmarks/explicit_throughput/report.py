@@ -22,20 +22,25 @@ def meshfrac_row(summary_file):
         s = json.load(f)
     wall = s["wall_time_s"]
     steps = s["steps"]
+    # The throughput of the time stepping: the loop time without the
+    # solution output (LAMMPS writes none in its loop either).
+    output = s.get("time_output_s", 0.0)
+    step_time = wall - output
     row = {
         "particles": s["n_particles"],
         "points": s["n_quadrature_points"],
         "steps": steps,
         "wall": wall,
-        "pps": s["particle_steps_per_second"],
-        "qps": s["n_quadrature_points"] * steps / wall if wall > 0 else 0,
+        "output": output,
+        "pps": s["n_particles"] * steps / step_time if step_time > 0 else 0,
+        "qps": s["n_quadrature_points"] * steps / step_time if step_time > 0 else 0,
         "setup": s.get("total_wall_time_s", float("nan")) - wall,
     }
     force = s.get("time_internal_force_s")
     material = s.get("time_material_update_s")
     row["force"] = force
     row["material"] = material
-    row["other"] = (wall - force - material
+    row["other"] = (step_time - force - material
                     if force is not None and material is not None else None)
     return row
 
@@ -60,6 +65,7 @@ def lammps_row(log_file):
         "wall": wall,
         "pps": atoms * steps / wall,
         "qps": None,
+        "output": None,
         "setup": total - wall,
         "force": float(pair.group(1)) if pair else None,
         "material": None,
@@ -107,13 +113,15 @@ def main():
             commands.append(command)
 
     header = ("| code | ranks | particles | quadrature points | steps | loop time [s] "
+              "| solution output [s] "
               "| particle-steps/s | quadrature-point-steps/s | internal force [s] "
               "| material update [s] | other [s] | set-up [s] |")
-    lines = [header, "|" + "---|" * 12]
+    lines = [header, "|" + "---|" * 13]
     for r in rows:
         lines.append(
             f"| {r['code']} | {r['ranks']} | {r['particles']} | {fmt(r['points'], 'd')} "
-            f"| {r['steps']} | {r['wall']:.3f} | {r['pps']:.4g} | {fmt(r['qps'], '.4g')} "
+            f"| {r['steps']} | {r['wall']:.3f} | {fmt(r['output'], '.3f')} "
+            f"| {r['pps']:.4g} | {fmt(r['qps'], '.4g')} "
             f"| {fmt(r['force'], '.3f')} | {fmt(r['material'], '.3f')} "
             f"| {fmt(r['other'], '.3f')} | {r['setup']:.1f} |")
     ratios = []
@@ -170,10 +178,13 @@ the wall: 3 layers); LAMMPS gets the same cylindrical lattice (3 x 127 x
     quadrature points per particle);
   - meshfrac-nodal: `EFG/Integration = particles` (stabilised nodal
     integration, {points_per_particle("meshfrac-nodal"):.2f} points per
-    particle) with `Face quadrature order = 1`.
-  The loop time is the time-stepping loop only (set-up excluded), and
-  includes the two solution outputs (step 0 and the last step) and the
-  statistics rows.
+    particle, the stabilisation over the 12 nearest particles of each
+    support, the default; the pressure at the inner-surface particles).
+  The loop time is the time-stepping loop only (set-up excluded): the
+  steps, the statistics rows and the two solution outputs (step 0 and the
+  last step). The particle-steps/s are those of the time stepping, the
+  loop time minus the solution output (summary.json `time_output_s`), as
+  LAMMPS's loop writes no solution.
 - LAMMPS: `pair_style peri/lps` with the bulk and shear moduli of the same
   material, lattice spacing Delta = (V_tube / N)^(1/3) = 0.666 mm (the cubic
   lattice of the same particle density), horizon 3.015 Delta = 2.01 mm (so
@@ -191,7 +202,7 @@ particle-steps/s is printed too: the particle-step ratio is that ratio
 divided by the points per particle.
 
 The time split of meshfrac (internal force, material update, other = loop
-time minus both) comes from the summary.json keys `time_internal_force_s`
+time minus both and the solution output) comes from the summary.json keys `time_internal_force_s`
 and `time_material_update_s`; "n/a" where the meshfrac build does not write
 them yet.
 

@@ -59,7 +59,7 @@ for round in $(seq "$rounds"); do
       sed "s|^set Output directory = .*|set Output directory = $dir|" \
         "$here/tube_125k.prm" > "$dir.prm"
       if [ $variant = nodal ]; then
-        printf 'subsection EFG\n  set Integration = particles\n  set Face quadrature order = 1\nend\n' >> "$dir.prm"
+        printf 'subsection EFG\n  set Integration = particles\nend\n' >> "$dir.prm"
       fi
       command="mpirun -np $np $meshfrac $dir.prm"
       echo "== $command"

@@ -36,9 +36,10 @@ namespace meshfrac
                           "0",
                           Integer(0, 10),
                           "Gauss points per direction on the boundary faces "
-                          "(the pressure load); 0 = Quadrature order. One "
-                          "point per face suits Integration = particles: "
-                          "about one load point per surface particle.");
+                          "(the pressure load); 0 = Quadrature order. Not "
+                          "used with Integration = particles on the mesh "
+                          "vertices: the pressure acts at the inner-surface "
+                          "particles then.");
         prm.declare_entry(
           "Integration",
           "cell Gauss",
@@ -48,8 +49,10 @@ namespace meshfrac
           "direction), or at the particles (stabilised nodal integration: "
           "one point per particle with its volume as weight, about 5x fewer "
           "points than 2x2x2 Gauss points for a wall of 2 cells). The "
-          "pressure is integrated on the boundary faces in both cases, and a "
-          "static analysis always uses the cell Gauss points.");
+          "pressure is integrated on the boundary faces, or with particles on "
+          "the mesh vertices at the inner-surface particles (each with a "
+          "quarter of the area vector of its faces); a static analysis always "
+          "uses the cell Gauss points.");
         prm.declare_entry(
           "Stabilisation factor",
           "0.1",
@@ -62,6 +65,16 @@ namespace meshfrac
           "their linear fit, M the P-wave modulus, V the point's volume. It "
           "vanishes for linear fields (the patch test and rigid motions are "
           "not affected) and is objective; alpha is this factor.");
+        prm.declare_entry(
+          "Stabilisation neighbours",
+          "12",
+          Integer(0),
+          "Integration = particles: the sum of the stabilisation energy runs "
+          "over this many nearest particles of each support (the point's own "
+          "particle first; ties by position); 0 = the whole support. "
+          "The penalty stays zero for linear fields and rigid motions, and a "
+          "point's displacement enters it through the whole fit; fewer "
+          "neighbours make the step cheaper.");
         prm.declare_entry(
           "Conditioning threshold",
           "1e-8",
@@ -118,18 +131,19 @@ namespace meshfrac
     {
       prm.enter_subsection("EFG");
       {
-        support_factor          = prm.get_double("Support factor");
-        particle_placement      = prm.get("Particle placement");
-        quadrature_order        = prm.get_integer("Quadrature order");
-        face_quadrature_order   = prm.get_integer("Face quadrature order");
-        integration             = prm.get("Integration");
-        stabilisation_factor    = prm.get_double("Stabilisation factor");
-        conditioning_threshold  = prm.get_double("Conditioning threshold");
-        fallback_support_factor = prm.get_double("Fallback support factor");
-        visibility              = prm.get_bool("Visibility");
-        nitsche_penalty         = prm.get_double("Nitsche penalty");
-        solver_tolerance        = prm.get_double("Solver tolerance");
-        direct_solver_limit     = prm.get_integer("Direct solver limit");
+        support_factor           = prm.get_double("Support factor");
+        particle_placement       = prm.get("Particle placement");
+        quadrature_order         = prm.get_integer("Quadrature order");
+        face_quadrature_order    = prm.get_integer("Face quadrature order");
+        integration              = prm.get("Integration");
+        stabilisation_factor     = prm.get_double("Stabilisation factor");
+        stabilisation_neighbours = prm.get_integer("Stabilisation neighbours");
+        conditioning_threshold   = prm.get_double("Conditioning threshold");
+        fallback_support_factor  = prm.get_double("Fallback support factor");
+        visibility               = prm.get_bool("Visibility");
+        nitsche_penalty          = prm.get_double("Nitsche penalty");
+        solver_tolerance         = prm.get_double("Solver tolerance");
+        direct_solver_limit      = prm.get_integer("Direct solver limit");
       }
       prm.leave_subsection();
       validate();

@@ -40,6 +40,7 @@ namespace meshfrac
       const EFGParameters                             &parameters)
     {
       std::vector<Point<dim>>   owned_positions;
+      std::vector<unsigned int> vertices_of_owned;
       std::vector<double>       owned_volumes, spacings;
       const types::subdomain_id my_rank = tria.locally_owned_subdomain();
 
@@ -94,6 +95,7 @@ namespace meshfrac
                 owned_positions.push_back(vertices[i]);
                 owned_volumes.push_back(volume[i]);
                 spacings.push_back(spacing[i]);
+                vertices_of_owned.push_back(i);
               }
         }
 
@@ -104,6 +106,46 @@ namespace meshfrac
              std::move(owned_volumes),
              std::move(spacings),
              parameters.fallback_support_factor);
+      owned_vertices = std::move(vertices_of_owned);
+    }
+
+
+
+    template <int dim>
+    std::vector<Tensor<1, dim>>
+    ParticleSet<dim>::boundary_area_vectors(
+      const parallel::distributed::Triangulation<dim> &tria,
+      const types::boundary_id                         boundary_id) const
+    {
+      Assert(owned_vertices.size() == n_owned,
+             ExcMessage("The particles are not the mesh vertices."));
+      std::vector<unsigned int> owned_index(tria.n_vertices(),
+                                            numbers::invalid_unsigned_int);
+      for (unsigned int i = 0; i < n_owned; ++i)
+        owned_index[owned_vertices[i]] = i;
+      // The integral of a vertex's bilinear hat function times the outward
+      // normal over a face is a quarter of the face's area vector
+      // (the cross product of the diagonals / 2) when the face is a
+      // parallelogram, and close to it otherwise.
+      std::vector<Tensor<1, dim>> areas(n_owned);
+      for (const auto &cell : tria.active_cell_iterators())
+        if (!cell->is_artificial())
+          for (const unsigned int f : cell->face_indices())
+            if (cell->face(f)->at_boundary() &&
+                cell->face(f)->boundary_id() == boundary_id)
+              {
+                const auto     face = cell->face(f);
+                Tensor<1, dim> area =
+                  0.5 * cross_product_3d(face->vertex(3) - face->vertex(0),
+                                         face->vertex(2) - face->vertex(1));
+                if (area * (face->center() - cell->center()) < 0)
+                  area = -area;
+                for (const unsigned int v : face->vertex_indices())
+                  if (owned_index[face->vertex_index(v)] !=
+                      numbers::invalid_unsigned_int)
+                    areas[owned_index[face->vertex_index(v)]] += 0.25 * area;
+              }
+      return areas;
     }
 
 
@@ -118,10 +160,11 @@ namespace meshfrac
       const double                                     ghost_reach)
     {
       communicator = tria.get_communicator();
-      positions    = std::move(new_positions);
-      volumes      = std::move(new_volumes);
-      radii        = std::move(new_radii);
-      n_owned      = positions.size();
+      owned_vertices.clear();
+      positions = std::move(new_positions);
+      volumes   = std::move(new_volumes);
+      radii     = std::move(new_radii);
+      n_owned   = positions.size();
       AssertDimension(volumes.size(), n_owned);
       AssertDimension(radii.size(), n_owned);
 

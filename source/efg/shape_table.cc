@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <array>
 #include <boost/iterator/function_output_iterator.hpp>
 #include <deal.II/base/quadrature_lib.h>
 #include <deal.II/fe/fe_nothing.h>
@@ -388,6 +389,76 @@ namespace meshfrac
         values.size() * sizeof(double) +
         gradients.size() * sizeof(Tensor<1, dim>);
       return points.empty() ? 0. : static_cast<double>(bytes) / points.size();
+    }
+
+
+
+    template <int dim>
+    void
+    ShapeTable<dim>::put_nearest_entries_first(const unsigned int n_nearest)
+    {
+      const ParticleSet<dim>     &particles = search->get_particles();
+      std::vector<unsigned int>   order, rank;
+      std::vector<unsigned int>   old_local;
+      std::vector<double>         old_values;
+      std::vector<Tensor<1, dim>> old_gradients;
+      for (unsigned int g = 0; g < n_groups(); ++g)
+        {
+          const unsigned int *group =
+            group_particles.data() + group_particle_start[g];
+          for (unsigned int q = group_point_start[g];
+               q < group_point_start[g + 1];
+               ++q)
+            {
+              const unsigned int first = entry_start[q];
+              const unsigned int n     = entry_start[q + 1] - first;
+              if (n <= n_nearest)
+                continue;
+              // Ties by position: the global indices depend on the
+              // partition.
+              const auto key = [&](const unsigned int k) {
+                const Point<dim> &X =
+                  particles.position(group[entry_local[first + k]]);
+                std::array<double, dim + 1> key{{X.distance_square(points[q])}};
+                for (unsigned int d = 0; d < dim; ++d)
+                  key[d + 1] = X[d];
+                return key;
+              };
+              // The distance ranks, then the nearest entries first, each
+              // part in its previous order (the search order keeps the
+              // accesses to the particles' data local).
+              order.resize(n);
+              for (unsigned int k = 0; k < n; ++k)
+                order[k] = k;
+              std::sort(order.begin(),
+                        order.end(),
+                        [&](const unsigned int a, const unsigned int b) {
+                          return key(a) < key(b);
+                        });
+              rank.resize(n);
+              for (unsigned int k = 0; k < n; ++k)
+                rank[order[k]] = k;
+              for (unsigned int k = 0; k < n; ++k)
+                order[k] = k;
+              std::stable_partition(order.begin(),
+                                    order.end(),
+                                    [&](const unsigned int k) {
+                                      return rank[k] < n_nearest;
+                                    });
+              old_local.assign(entry_local.begin() + first,
+                               entry_local.begin() + first + n);
+              old_values.assign(values.begin() + first,
+                                values.begin() + first + n);
+              old_gradients.assign(gradients.begin() + first,
+                                   gradients.begin() + first + n);
+              for (unsigned int k = 0; k < n; ++k)
+                {
+                  entry_local[first + k] = old_local[order[k]];
+                  values[first + k]      = old_values[order[k]];
+                  gradients[first + k]   = old_gradients[order[k]];
+                }
+            }
+        }
     }
 
 

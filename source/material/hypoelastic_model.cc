@@ -141,10 +141,22 @@ namespace meshfrac
     HypoelasticModel<Flow>::max_dilatational_wave_speed(
       const dealii::ArrayView<const MaterialPointState> &states) const
     {
-      double speed = 0;
+      // The speed depends on the temperature only, and most neighbouring
+      // points share theirs (all of them in an elastic run): evaluate it
+      // when the temperature changes.
+      double speed = 0, temperature = 0, speed_at_temperature = 0;
+      bool   first = true;
       for (const MaterialPointState &state : states)
-        speed = std::max(speed,
-                         elasticity.dilatational_wave_speed(state.temperature));
+        {
+          if (first || state.temperature != temperature)
+            {
+              temperature = state.temperature;
+              speed_at_temperature =
+                elasticity.dilatational_wave_speed(temperature);
+              first = false;
+            }
+          speed = std::max(speed, speed_at_temperature);
+        }
       return speed;
     }
 

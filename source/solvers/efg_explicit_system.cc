@@ -73,29 +73,51 @@ namespace meshfrac
       else
         cells.reinit_cells(tria, parameters.quadrature_order);
       cells.compute(*search, visibility, parameters.conditioning_threshold);
-      faces.reinit_boundary_faces(tria, parameters.face_order());
-      faces.compute(*search, visibility, parameters.conditioning_threshold);
 
-      for (const auto &cell : tria.active_cell_iterators())
-        if (cell->is_locally_owned())
-          for (const unsigned int f : cell->face_indices())
-            if (cell->face(f)->at_boundary() &&
-                cell->face(f)->boundary_id() ==
-                  Geometry::BoundaryIds::inner_surface)
-              {
-                const unsigned int g = faces.group(
-                  GeometryInfo<3>::faces_per_cell * cell->active_cell_index() +
-                  f);
-                if (g != numbers::invalid_unsigned_int)
-                  pressure_groups.push_back(g);
-              }
-      for (const unsigned int g : pressure_groups)
-        for (unsigned int q = faces.group_point_start[g];
-             q < faces.group_point_start[g + 1];
-             ++q)
-          face_x.push_back(faces.points[q][0]);
-      face_p.resize(face_x.size());
-      F_face.resize(face_x.size());
+      if (parameters.integration == "particles" &&
+          parameters.particle_placement == "mesh vertices")
+        {
+          // Nodal integration of the load too: the inner-surface particles
+          // are the pressure points, each with its share of the area.
+          const std::vector<Tensor<1, 3>> areas =
+            particle_set.boundary_area_vectors(
+              tria, Geometry::BoundaryIds::inner_surface);
+          pressure_table = &cells;
+          for (unsigned int i = 0; i < particle_set.n_locally_owned(); ++i)
+            if (areas[i].norm_square() > 0)
+              add_pressure_point(i,
+                                 i,
+                                 areas[i].norm(),
+                                 areas[i] / areas[i].norm());
+        }
+      else
+        {
+          pressure_table = &faces;
+          faces.reinit_boundary_faces(tria, parameters.face_order());
+          faces.compute(*search, visibility, parameters.conditioning_threshold);
+          for (const auto &cell : tria.active_cell_iterators())
+            if (cell->is_locally_owned())
+              for (const unsigned int f : cell->face_indices())
+                if (cell->face(f)->at_boundary() &&
+                    cell->face(f)->boundary_id() ==
+                      Geometry::BoundaryIds::inner_surface)
+                  {
+                    const unsigned int g =
+                      faces.group(GeometryInfo<3>::faces_per_cell *
+                                    cell->active_cell_index() +
+                                  f);
+                    if (g != numbers::invalid_unsigned_int)
+                      for (unsigned int q = faces.group_point_start[g];
+                           q < faces.group_point_start[g + 1];
+                           ++q)
+                        add_pressure_point(g,
+                                           q,
+                                           faces.JxW[q],
+                                           faces.normals[q]);
+                  }
+        }
+      pressure_p.resize(pressure_x.size());
+      F_pressure.resize(pressure_x.size());
 
       partitioner = std::make_shared<Utilities::MPI::Partitioner>(
         particle_set.locally_owned_dofs(),
@@ -143,7 +165,7 @@ namespace meshfrac
       min_spacing = Utilities::MPI::min(min_spacing, comm);
 
       if (stabilisation > 0)
-        initialize_stabilisation();
+        initialize_stabilisation(parameters.stabilisation_neighbours);
 
       const unsigned int n_points = cells.n_points();
       F_old.assign(n_points, unit_symmetric_tensor<3>());
@@ -158,11 +180,14 @@ namespace meshfrac
 
 
     void
-    EFGExplicitSystem::initialize_stabilisation()
+    EFGExplicitSystem::initialize_stabilisation(const unsigned int neighbours)
     {
-      // Per entry dX_J = X_J - X, per point the constant sums and
-      // c = 2 alpha M V / sum_J |dX_J|^2, per particle the diagonal
-      // sum over the points of its support of c.
+      // The nearest particles first: the sums run over the first n_fit
+      // entries of each point. Per entry dX_J = X_J - X, per point the
+      // constant sums and c = 2 alpha M V / sum_J |dX_J|^2, per particle
+      // the diagonal sum over the points whose sums hold it of c.
+      if (neighbours > 0)
+        cells.put_nearest_entries_first(neighbours);
       fit.assign(cells.n_points(), LinearFit());
       initialize_vector(stabilisation_diagonal);
       entry_particle.resize(cells.n_entries());
@@ -179,8 +204,11 @@ namespace meshfrac
           }
       for (unsigned int q = 0; q < cells.n_points(); ++q)
         {
+          const unsigned int n =
+            cells.entry_start[q + 1] - cells.entry_start[q];
+          fit[q].n_fit = neighbours > 0 ? std::min(neighbours, n) : n;
           for (unsigned int e = cells.entry_start[q];
-               e < cells.entry_start[q + 1];
+               e < cells.entry_start[q] + fit[q].n_fit;
                ++e)
             {
               const Tensor<1, 3> dX =
@@ -191,7 +219,7 @@ namespace meshfrac
           const double m     = trace(fit[q].s2);
           fit[q].coefficient = m > 0 ? 2 * stabilisation * cells.JxW[q] / m : 0;
           for (unsigned int e = cells.entry_start[q];
-               e < cells.entry_start[q + 1];
+               e < cells.entry_start[q] + fit[q].n_fit;
                ++e)
             for (unsigned int c = 0; c < 3; ++c)
               stabilisation_diagonal.local_element(entry_dof[e] + c) +=
@@ -211,27 +239,28 @@ namespace meshfrac
 
 
     void
+    EFGExplicitSystem::add_pressure_point(const unsigned int  group,
+                                          const unsigned int  point,
+                                          const double        weight,
+                                          const Tensor<1, 3> &normal)
+    {
+      pressure_group.push_back(group);
+      pressure_point.push_back(point);
+      pressure_weight.push_back(weight);
+      pressure_normal.push_back(normal);
+      pressure_x.push_back(pressure_table->points[point][0]);
+    }
+
+
+
+    void
     EFGExplicitSystem::deformation_gradients(
       const EFG::ShapeTable<3>  &table,
       const DistributedVector   &u,
       std::vector<Tensor<2, 3>> &result) const
     {
-      // All groups of the cell table (result in point order), or the
-      // pressure groups of the face table (result then in the order of
-      // pressure_groups).
-      if (&table == &cells)
-        for (unsigned int g = 0; g < table.n_groups(); ++g)
-          gather_group(table, g, u, result.data() + table.group_point_start[g]);
-      else
-        {
-          unsigned int out = 0;
-          for (const unsigned int g : pressure_groups)
-            {
-              gather_group(table, g, u, result.data() + out);
-              out +=
-                table.group_point_start[g + 1] - table.group_point_start[g];
-            }
-        }
+      for (unsigned int g = 0; g < table.n_groups(); ++g)
+        gather_group(table, g, u, result.data() + table.group_point_start[g]);
     }
 
 
@@ -277,23 +306,25 @@ namespace meshfrac
     Tensor<2, 3>
     EFGExplicitSystem::gather_with_fit(const unsigned int q) const
     {
-      // One pass over the entries: F and the sums of the deviations
+      // One pass over the entries: F, and over the first n_fit entries
+      // (the nearest particles) the sums of the deviations
       // z_J = u_J - u_h - G dX_J (G = F - I, dX_J = X_J - X):
-      // Z = U - n u_h - G s1, S = sum_J z_J (x) dX_J = B - u_h (x) s1 - G s2,
-      // with U = sum_J u_J, B = sum_J u_J (x) dX_J and the constant sums
-      // s1 = sum_J dX_J, s2 = sum_J dX_J (x) dX_J. The force on particle K is
-      // then c (u_K - u_h - G dX_K - N_K Z - S Grad N_K): the first term is
-      // the diagonal c u_K (stabilisation_diagonal), the others are
+      // Z = U - n_fit u_h - G s1, S = sum_J z_J (x) dX_J = B - u_h (x) s1 -
+      // G s2, with U = sum_J u_J, B = sum_J u_J (x) dX_J and the constant
+      // sums s1 = sum_J dX_J, s2 = sum_J dX_J (x) dX_J. The force on
+      // particle K is then c (u_K - u_h - G dX_K - N_K Z - S Grad N_K) for K
+      // in the sums and c (-N_K Z - S Grad N_K) for the others: the term
+      // c u_K is the diagonal (stabilisation_diagonal), the others are
       // scattered by scatter_with_fit().
-      const Point<3> &X = cells.points[q];
-      Tensor<2, 3>    F = unit_symmetric_tensor<3>(), B;
-      Tensor<1, 3>    u_h, U;
-      for (unsigned int e = cells.entry_start[q]; e < cells.entry_start[q + 1];
-           ++e)
+      const Point<3>    &X     = cells.points[q];
+      LinearFit         &f     = fit[q];
+      const unsigned int first = cells.entry_start[q];
+      const unsigned int split = first + f.n_fit;
+      Tensor<2, 3>       F     = unit_symmetric_tensor<3>(), B;
+      Tensor<1, 3>       u_h, U;
+      for (unsigned int e = first; e < split; ++e)
         {
-          Tensor<1, 3> uJ;
-          for (unsigned int c = 0; c < 3; ++c)
-            uJ[c] = u_ghosted.local_element(entry_dof[e] + c);
+          const Tensor<1, 3>  uJ = entry_displacement(e);
           const Tensor<1, 3> &dN = cells.gradients[e];
           const Tensor<1, 3>  dX = particle_set.position(entry_particle[e]) - X;
           for (unsigned int a = 0; a < 3; ++a)
@@ -305,12 +336,19 @@ namespace meshfrac
           u_h += cells.values[e] * uJ;
           U += uJ;
         }
+      for (unsigned int e = split; e < cells.entry_start[q + 1]; ++e)
+        {
+          const Tensor<1, 3>  uJ = entry_displacement(e);
+          const Tensor<1, 3> &dN = cells.gradients[e];
+          for (unsigned int a = 0; a < 3; ++a)
+            for (unsigned int b = 0; b < 3; ++b)
+              F[a][b] += uJ[a] * dN[b];
+          u_h += cells.values[e] * uJ;
+        }
       const Tensor<2, 3> G = F - unit_symmetric_tensor<3>();
-      LinearFit         &f = fit[q];
       f.u_h                = u_h;
-      f.Z = U - double(cells.entry_start[q + 1] - cells.entry_start[q]) * u_h -
-            G * f.s1;
-      f.S = B - outer_product(u_h, f.s1) - G * f.s2;
+      f.Z                  = U - double(f.n_fit) * u_h - G * f.s1;
+      f.S                  = B - outer_product(u_h, f.s1) - G * f.s2;
       return F;
     }
 
@@ -322,21 +360,35 @@ namespace meshfrac
     {
       // P Grad N JxW and the stabilisation force without its diagonal part
       // (gather_with_fit()); F_new holds F_{n+1}.
-      const Point<3>    &X  = cells.points[q];
-      const double       c  = fit[q].coefficient;
-      const Tensor<2, 3> PJ = P[q] * cells.JxW[q] - c * fit[q].S;
-      const Tensor<2, 3> cG = c * (F_new[q] - unit_symmetric_tensor<3>());
+      const Point<3>    &X     = cells.points[q];
+      const double       c     = fit[q].coefficient;
+      const unsigned int first = cells.entry_start[q];
+      const unsigned int split = first + fit[q].n_fit;
+      const Tensor<2, 3> PJ    = P[q] * cells.JxW[q] - c * fit[q].S;
+      const Tensor<2, 3> cG    = c * (F_new[q] - unit_symmetric_tensor<3>());
       const Tensor<1, 3> cZ = c * fit[q].Z, cuh = c * fit[q].u_h;
-      for (unsigned int e = cells.entry_start[q]; e < cells.entry_start[q + 1];
-           ++e)
-        {
-          const Tensor<1, 3> f =
+      const auto add = [&](const unsigned int e, const Tensor<1, 3> &f) {
+        for (unsigned int k = 0; k < 3; ++k)
+          internal_force.local_element(entry_dof[e] + k) += f[k];
+      };
+      for (unsigned int e = first; e < split; ++e)
+        add(e,
             PJ * cells.gradients[e] -
-            cG * (particle_set.position(entry_particle[e]) - X) -
-            cells.values[e] * cZ - cuh;
-          for (unsigned int k = 0; k < 3; ++k)
-            internal_force.local_element(entry_dof[e] + k) += f[k];
-        }
+              cG * (particle_set.position(entry_particle[e]) - X) -
+              cells.values[e] * cZ - cuh);
+      for (unsigned int e = split; e < cells.entry_start[q + 1]; ++e)
+        add(e, PJ * cells.gradients[e] - cells.values[e] * cZ);
+    }
+
+
+
+    Tensor<1, 3>
+    EFGExplicitSystem::entry_displacement(const unsigned int e) const
+    {
+      Tensor<1, 3> u;
+      for (unsigned int c = 0; c < 3; ++c)
+        u[c] = u_ghosted.local_element(entry_dof[e] + c);
+      return u;
     }
 
 
@@ -420,29 +472,44 @@ namespace meshfrac
 
       // Follower pressure on the inner surface (Nanson):
       // t dA = -p J F^-T N dA0, once per point, then N_I t dA per entry.
+      // At the particles F_{n+1} is already known (F_old after the swap).
       external_force = 0;
-      deformation_gradients(faces, u_ghosted, F_face);
-      pressure->pressures(make_array_view(std::as_const(face_x)),
-                          time,
-                          make_array_view(face_p));
-      unsigned int k = 0;
-      for (const unsigned int g : pressure_groups)
+      if (pressure_table == &faces)
         {
-          clear_buffer(faces, g);
-          for (unsigned int q = faces.group_point_start[g];
-               q < faces.group_point_start[g + 1];
-               ++q, ++k)
+          for (unsigned int k = 0; k < pressure_point.size(); ++k)
+            if (k == 0 || pressure_group[k] != pressure_group[k - 1])
+              gather_group(faces,
+                           pressure_group[k],
+                           u_ghosted,
+                           F_pressure.data() + k);
+        }
+      else
+        for (unsigned int k = 0; k < pressure_point.size(); ++k)
+          F_pressure[k] = F_old[pressure_point[k]];
+      pressure->pressures(make_array_view(std::as_const(pressure_x)),
+                          time,
+                          make_array_view(pressure_p));
+      // Per group of the table: the points' N_I t dA into the buffer, then
+      // once into the vector.
+      for (unsigned int k0 = 0, k1 = 0; k0 < pressure_point.size(); k0 = k1)
+        {
+          const unsigned int g = pressure_group[k0];
+          clear_buffer(*pressure_table, g);
+          for (k1 = k0; k1 < pressure_point.size() && pressure_group[k1] == g;
+               ++k1)
             {
-              const Tensor<2, 3> &F = F_face[k];
-              const Tensor<1, 3>  t = -face_p[k] * determinant(F) *
-                                     faces.JxW[q] *
-                                     (transpose(invert(F)) * faces.normals[q]);
-              for (unsigned int e = faces.entry_start[q];
-                   e < faces.entry_start[q + 1];
+              const Tensor<2, 3> &F = F_pressure[k1];
+              const Tensor<1, 3>  t =
+                -pressure_p[k1] * determinant(F) * pressure_weight[k1] *
+                (transpose(invert(F)) * pressure_normal[k1]);
+              const unsigned int q = pressure_point[k1];
+              for (unsigned int e = pressure_table->entry_start[q];
+                   e < pressure_table->entry_start[q + 1];
                    ++e)
-                buffer[faces.entry_local[e]] += faces.values[e] * t;
+                buffer[pressure_table->entry_local[e]] +=
+                  pressure_table->values[e] * t;
             }
-          add_buffer(faces, g, external_force);
+          add_buffer(*pressure_table, g, external_force);
         }
       external_force.compress(VectorOperation::add);
 
@@ -624,7 +691,8 @@ namespace meshfrac
              ExcMessage("The stabilised nodal integration does not support "
                         "cracks (fracture needs cell Gauss points)"));
       const unsigned int n_rebuilt = cells.update(regions);
-      faces.update(regions);
+      if (pressure_table == &faces)
+        faces.update(regions);
       if (u_ghosted.size() > 0)
         deformation_gradients(cells, u_ghosted, F_old);
       for (unsigned int q = 0; q < cells.n_points(); ++q)

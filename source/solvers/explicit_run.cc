@@ -87,8 +87,12 @@ namespace meshfrac
           gauge_file.add_row(row);
           last_row_time = time;
         };
+      double     output_time  = 0;
       const auto write_output = [&](const double time) {
+        Timer output_timer;
         hooks.write_output(time, *velocity);
+        output_timer.stop();
+        output_time += output_timer.wall_time();
         last_output_time = time;
       };
 
@@ -138,7 +142,11 @@ namespace meshfrac
           throw;
         }
       loop_timer.stop();
-      return {integrator.n_steps(), last_time, *energy, loop_timer.wall_time()};
+      return {integrator.n_steps(),
+              last_time,
+              *energy,
+              loop_timer.wall_time(),
+              Utilities::MPI::max(output_time, comm)};
     }
 
 
@@ -162,6 +170,7 @@ namespace meshfrac
       summary.set("wall_time_s", wall);
       summary.set("particle_steps_per_second",
                   wall > 0 ? n_particles * result.steps / wall : 0.);
+      summary.set("time_output_s", result.output_time);
     }
   } // namespace Solvers
 } // namespace meshfrac

@@ -37,6 +37,9 @@ namespace meshfrac
        * modulus (0 = none).
        */
       double stabilisation_factor = 0.1;
+      /// Nodal integration: the stabilisation sums over this many nearest
+      /// particles of each support (0 = all).
+      unsigned int stabilisation_neighbours = 12;
       /**
        * Smallest acceptable reciprocal condition number (1-norm estimate) of
        * the scaled MLS moment matrix; below it the fallback applies.

@@ -138,6 +138,20 @@ namespace meshfrac
       double
       total_volume() const;
 
+      /**
+       * For particles on the mesh vertices: per locally owned particle, the
+       * integral of its vertex's hat function times the outward normal over
+       * the boundary faces with @p boundary_id (a quarter of the area vector
+       * of each such face at the vertex; zero away from that boundary).
+       * The vectors of all particles sum to the area vector of the
+       * boundary. Requires the ghost cells of @p tria, the mesh of build()
+       * with Particle placement = mesh vertices.
+       */
+      std::vector<dealii::Tensor<1, dim>>
+      boundary_area_vectors(
+        const dealii::parallel::distributed::Triangulation<dim> &tria,
+        dealii::types::boundary_id boundary_id) const;
+
       /// Boxes covering the locally owned cells of the background mesh.
       const std::vector<dealii::BoundingBox<dim>> &
       owned_region() const
@@ -165,6 +179,9 @@ namespace meshfrac
       std::vector<double>             radii;
       std::vector<dealii::types::global_dof_index> global_indices;
       std::vector<dealii::BoundingBox<dim>>        region;
+      /// Per locally owned particle its mesh vertex (particles on the mesh
+      /// vertices only; empty otherwise).
+      std::vector<unsigned int> owned_vertices;
     };
   } // namespace EFG
 } // namespace meshfrac

@@ -77,6 +77,15 @@ namespace meshfrac
       unsigned int
       update(const std::vector<dealii::BoundingBox<dim>> &changed_regions);
 
+      /**
+       * Move the entries of the @p n_nearest particles nearest to each point
+       * (ties by position, which does not depend on the partition) to the front
+       * of the point's entries; both parts keep their order. The functions do
+       * not change; compute() and update() restore the search order.
+       */
+      void
+      put_nearest_entries_first(unsigned int n_nearest);
+
       unsigned int
       n_groups() const
       {

@@ -38,15 +38,19 @@ namespace meshfrac
      *    t dA = -p J F^-T N dA0 (N the outward reference normal, so that a
      *    positive internal pressure pushes the wall outwards; Nanson's
      *    formula gives the current area and normal), p evaluated at the
-     *    reference axial position of the face quadrature point.
+     *    reference axial position of the pressure point: the face
+     *    quadrature points, or with nodal integration on particles at the
+     *    mesh vertices the inner-surface particles, each with its share
+     *    N dA0 of the area (ParticleSet::boundary_area_vectors()) and the F
+     *    of its nodal point.
      *
      * Integration (EFG/Integration): at the Gauss points of the background
      * cells, or at the particles (nodal integration, one point per owned
      * particle with its volume as weight: "the points" below are then the
      * particles). Nodal integration is stabilised by a penalty on the
-     * non-affine part of the coefficients of each support (see
-     * add_stabilisation_force()), which linear fields and rigid motions do
-     * not feel.
+     * non-affine part of the coefficients of the nearest particles of each
+     * support (see initialize_stabilisation()), which linear fields and
+     * rigid motions do not feel.
      *
      * Fixed ends (Axial constraint = fixed ends): the MLS functions are not
      * interpolating, so the axial coefficient u_I,x of every particle whose
@@ -313,11 +317,13 @@ namespace meshfrac
        * Nodal-integration stabilisation (EFG/Stabilisation factor): the
        * energy alpha M V sum_J |z_J|^2 / m of every point, with z_J = u_J -
        * u_h(X) - (F - I)(X_J - X) the deviation of coefficient u_J from the
-       * linear fit and m = sum_J |X_J - X|^2. Set up fit and
+       * linear fit and m = sum_J |X_J - X|^2, the sums over the
+       * @p neighbours nearest particles of the support (0: all). Orders the
+       * entries of every point by distance and sets up fit and
        * stabilisation_diagonal.
        */
       void
-      initialize_stabilisation();
+      initialize_stabilisation(unsigned int neighbours);
 
       /**
        * Stabilised nodal integration: the deformation gradient of point
@@ -332,6 +338,11 @@ namespace meshfrac
       /// @p internal_force.
       void
       scatter_with_fit(unsigned int q, DistributedVector &internal_force) const;
+
+      /// The ghosted displacement coefficient of cell entry @p e (stabilised
+      /// nodal integration).
+      dealii::Tensor<1, 3>
+      entry_displacement(unsigned int e) const;
 
       /**
        * Gather the coefficients of group @p g of @p table from @p u into the
@@ -349,6 +360,15 @@ namespace meshfrac
       void
       scatter_group(unsigned int g, DistributedVector &internal_force) const;
 
+      /// Append a pressure point: point @p point of group @p group of
+      /// pressure_table, carrying the reference area @p weight with the
+      /// outward unit normal @p normal.
+      void
+      add_pressure_point(unsigned int                group,
+                         unsigned int                point,
+                         double                      weight,
+                         const dealii::Tensor<1, 3> &normal);
+
       /// Zero the buffer for the particles of group @p g of @p table.
       void
       clear_buffer(const EFG::ShapeTable<3> &table, unsigned int g) const;
@@ -364,8 +384,18 @@ namespace meshfrac
       std::unique_ptr<EFG::NeighbourSearch<3>>               search;
       EFG::ShapeTable<3>                                     cells;
       EFG::ShapeTable<3>                                     faces;
-      /// Groups of the face table on the inner surface.
-      std::vector<unsigned int>                 pressure_groups;
+      /**
+       * The pressure points: the face quadrature points on the inner
+       * surface, or with nodal integration on particles at the mesh
+       * vertices the inner-surface particles (points of the cell table).
+       * Per point its group and index in pressure_table, the reference area
+       * dA0 it carries, its outward unit normal N and its axial position.
+       */
+      const EFG::ShapeTable<3>                 *pressure_table = nullptr;
+      std::vector<unsigned int>                 pressure_group, pressure_point;
+      std::vector<double>                       pressure_weight;
+      std::vector<dealii::Tensor<1, 3>>         pressure_normal;
+      std::vector<double>                       pressure_x;
       std::unique_ptr<Material::MaterialModel>  material;
       std::unique_ptr<Loading::PressureHistory> pressure;
       std::shared_ptr<const dealii::Utilities::MPI::Partitioner> partitioner;
@@ -382,6 +412,9 @@ namespace meshfrac
       /// Per point: the linear fit data of the stabilisation.
       struct LinearFit
       {
+        /// The sums run over the first n_fit entries (the nearest
+        /// particles, EFG/Stabilisation neighbours).
+        unsigned int n_fit = 0;
         /// sum_J dX_J and sum_J dX_J (x) dX_J (constant).
         dealii::Tensor<1, 3> s1;
         dealii::Tensor<2, 3> s2;
@@ -415,9 +448,9 @@ namespace meshfrac
       std::vector<double>                       plastic_increment;
       double                                    plastic_work_local = 0;
 
-      // Per pressure face point.
-      std::vector<dealii::Tensor<2, 3>> F_face;
-      std::vector<double>               face_x, face_p;
+      /// Per pressure point: F and the pressure of the current step.
+      std::vector<dealii::Tensor<2, 3>> F_pressure;
+      std::vector<double>               pressure_p;
       /// Reusable gather/scatter buffer (3 per particle of a group).
       mutable std::vector<dealii::Tensor<1, 3>> buffer;
 

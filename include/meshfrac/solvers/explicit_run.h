@@ -46,6 +46,9 @@ namespace meshfrac
       EnergyBalance energy;
       /// Wall time of the time loop [s].
       double wall_time = 0;
+      /// The part of wall_time spent writing the solution output (the
+      /// largest over the ranks) [s].
+      double output_time = 0;
     };
 
     /**
@@ -69,7 +72,8 @@ namespace meshfrac
     /**
      * The summary.json keys of an explicit run: analysis, n_mpi_ranks,
      * steps, end_time, the energies and energy_error, wall_time_s and
-     * particle_steps_per_second (@p n_particles x steps / wall time).
+     * particle_steps_per_second (@p n_particles x steps / wall time) and
+     * time_output_s (the solution output's share of the wall time).
      */
     void
     add_explicit_summary(JsonSummary              &summary,
