@@ -14,14 +14,16 @@
 //   stress update that lost or created energy would show here);
 // - the tube keeps a permanent expansion: the hoop strain at the end of
 //   the run exceeds the elastic static value (1 - nu^2) p R / (E h).
-// Run over 30 us (about 1.2 breathing periods). Same output on 1 and 2
-// ranks.
+// Run over 30 us (about 1.2 breathing periods), with the EFG solver and
+// with the Mindlin shell (Zhou model in plane stress at its 2 x 2 x 5
+// points, issue 8). Same output on 1 and 2 ranks.
 
 #include "explicit_test_tools.h"
 #include "tests.h"
 
 #include <cmath>
 #include <iostream>
+#include <string>
 
 int
 main(int argc, char **argv)
@@ -31,36 +33,46 @@ main(int argc, char **argv)
 
   const double E = 69e9, nu = 0.33, p = 10e6;
   const double R = 0.5 * 0.0413 - 0.5 * 0.00089, h = 0.00089;
-  meshfrac_test::run_meshfrac(
-    meshfrac_test::tube_section_input(p, "Zhou viscoplastic", 30e-6));
-
-  const auto statistics    = meshfrac_test::read_csv("result/statistics.csv");
-  const auto gauges        = meshfrac_test::read_csv("result/gauges.csv");
-  const unsigned int n     = statistics[0].size();
-  double             worst = 0, peak = 0;
-  bool               bounded = true;
-  for (unsigned int i = 0; i < n; ++i)
+  for (const std::string method : {"EFG", "Mindlin shell"})
     {
-      const double kinetic = statistics[3][i], internal = statistics[4][i],
-                   plastic = statistics[5][i], external = statistics[6][i];
-      worst   = std::max(worst, std::abs(kinetic + internal - external));
-      peak    = std::max({peak, kinetic, internal, external});
-      bounded = bounded && plastic >= 0 && plastic <= internal * (1 + 1e-12);
-    }
-  const double plastic       = statistics[5][n - 1];
-  const double internal      = statistics[4][n - 1];
-  const double final_strain  = gauges[1].back();
-  const double static_strain = (1 - nu * nu) * p * R / (E * h);
+      meshfrac_test::run_meshfrac(meshfrac_test::tube_section_input(
+        p,
+        "Zhou viscoplastic",
+        30e-6,
+        "fixed ends",
+        0,
+        "subsection Solver\n  set Method = " + method + "\nend\n"));
 
-  std::cout << "plastic work " << plastic << " J, internal " << internal
-            << " J, energy error " << worst / peak << ", final hoop strain "
-            << final_strain << " (elastic static " << static_strain << ")\n";
-  log << "plastic work / internal energy at the end: " << std::setprecision(2)
-      << plastic / internal << '\n';
-  log.check(plastic > 0.01 * internal, "plastic work is positive");
-  log.check(bounded, "0 <= plastic work <= internal energy at every row");
-  log.check(worst < 5e-3 * peak,
-            "energy balance with plastic work to 0.5% of the peak energy");
-  log.check(final_strain > static_strain, "permanent expansion");
+      const auto statistics = meshfrac_test::read_csv("result/statistics.csv");
+      const auto gauges     = meshfrac_test::read_csv("result/gauges.csv");
+      const unsigned int n  = statistics[0].size();
+      double             worst = 0, peak = 0;
+      bool               bounded = true;
+      for (unsigned int i = 0; i < n; ++i)
+        {
+          const double kinetic = statistics[3][i], internal = statistics[4][i],
+                       plastic = statistics[5][i], external = statistics[6][i];
+          worst = std::max(worst, std::abs(kinetic + internal - external));
+          peak  = std::max({peak, kinetic, internal, external});
+          bounded =
+            bounded && plastic >= 0 && plastic <= internal * (1 + 1e-12);
+        }
+      const double plastic       = statistics[5][n - 1];
+      const double internal      = statistics[4][n - 1];
+      const double final_strain  = gauges[1].back();
+      const double static_strain = (1 - nu * nu) * p * R / (E * h);
+
+      std::cout << method << ": plastic work " << plastic << " J, internal "
+                << internal << " J, energy error " << worst / peak
+                << ", final hoop strain " << final_strain << " (elastic static "
+                << static_strain << ")\n";
+      log << method << ": plastic work / internal energy at the end: "
+          << std::setprecision(2) << plastic / internal << '\n';
+      log.check(plastic > 0.01 * internal, "plastic work is positive");
+      log.check(bounded, "0 <= plastic work <= internal energy at every row");
+      log.check(worst < 5e-3 * peak,
+                "energy balance with plastic work to 0.5% of the peak energy");
+      log.check(final_strain > static_strain, "permanent expansion");
+    }
   return log.status();
 }

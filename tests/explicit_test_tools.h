@@ -5,6 +5,7 @@
 // through Simulation, and reading its CSV output back.
 
 #include <cmath>
+#include <cstdlib>
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/parameter_handler.h>
 #include <fstream>
@@ -32,7 +33,9 @@ namespace meshfrac_test
           {
             if (columns.size() <= c)
               columns.emplace_back();
-            columns[c].push_back(std::stod(item));
+            // strtod, not stod: stod throws on subnormal values (a plastic
+            // work of 1e-314 J below yield).
+            columns[c].push_back(std::strtod(item.c_str(), nullptr));
           }
       }
     return columns;

@@ -127,14 +127,6 @@ main(int argc, char **argv)
     "subsection Output\n  set Gauge points = g1:0.2:0, g2:1.5:90\nend\n" +
       mesh_only,
     "Output/Gauge points: gauge 'g2' at x = 1.5 lies outside the tube");
-  check_bad_input(
-    log,
-    "shell_not_elastic",
-    "subsection Solver\n  set Method = Mindlin shell\n"
-    "  set End time = 1e-3\nend\n"
-    "subsection Material\n  set Model = Zhou viscoplastic\nend\n",
-    "Solver/Method = Mindlin shell is linear elastic: Material/Model = Zhou "
-    "viscoplastic is not available with it");
   check_bad_input(log,
                   "static_not_elastic",
                   "subsection Solver\n  set Analysis = static\n"

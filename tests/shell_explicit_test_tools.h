@@ -16,9 +16,10 @@ namespace meshfrac_test
   inline std::string
   shell_tube_section_input(const double       pressure,
                            const double       end_time,
-                           const std::string &constraint = "fixed ends")
+                           const std::string &constraint = "fixed ends",
+                           const std::string &model      = "elastic")
   {
-    return tube_section_input(pressure, "elastic", end_time, constraint) +
+    return tube_section_input(pressure, model, end_time, constraint) +
            "subsection Solver\n  set Method = Mindlin shell\nend\n";
   }
 

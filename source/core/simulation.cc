@@ -57,13 +57,6 @@ namespace meshfrac
   {
     const auto &solver = parameters.solver;
     require_input(solver.method != "Mindlin shell" ||
-                    parameters.material.model == "elastic",
-                  "Solver/Method = Mindlin shell is linear elastic: "
-                  "Material/Model = " +
-                    parameters.material.model +
-                    " is not available with it (set Material/Model = "
-                    "elastic)");
-    require_input(solver.method != "Mindlin shell" ||
                     !parameters.fracture.enable ||
                     parameters.fracture.criterion == "max principal stress",
                   "Solver/Method = Mindlin shell erodes elements by "

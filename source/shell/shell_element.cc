@@ -179,6 +179,38 @@ namespace meshfrac
 
 
 
+    void
+    ShellElement::add_virtual_work(const double        r,
+                                   const double        s,
+                                   const double        t,
+                                   const Tensor<2, 3> &stress_vectors,
+                                   PerDof<double>     &forces) const
+    {
+      const auto N  = shape_values(r, s);
+      const auto dN = shape_gradients(r, s);
+      for (unsigned int a = 0; a < n_nodes; ++a)
+        {
+          // The work per unit translation (in-plane base vectors) and per
+          // unit fibre motion (the fibre enters g_r, g_s times t and g_t).
+          Tensor<1, 3> translation, fibre;
+          for (unsigned int m = 0; m < 3; ++m)
+            {
+              translation[m] = dN[a][0] * stress_vectors[m][0] +
+                               dN[a][1] * stress_vectors[m][1];
+              fibre[m] = t * translation[m] + N[a] * stress_vectors[m][2];
+            }
+          for (unsigned int c = 0; c < 3; ++c)
+            forces[a * dofs_per_node + c] += translation[c];
+          // fibre_motion(): -h_a/2 v2 for alpha, h_a/2 v1 for beta.
+          forces[a * dofs_per_node + 3] -=
+            half_thicknesses[a] * (fibre * frames[a].v2);
+          forces[a * dofs_per_node + 4] +=
+            half_thicknesses[a] * (fibre * frames[a].v1);
+        }
+    }
+
+
+
     ShellElement::PerDof<SymmetricTensor<2, 3>>
     ShellElement::covariant_strains(const double r,
                                     const double s,

@@ -48,13 +48,7 @@ namespace meshfrac
                 cell->is_locally_owned())
               {
                 const Tensor<2, 3> F =
-                  unit_symmetric_tensor<3>() +
-                  Shell::displacement_gradient(
-                    system.model().element(cell),
-                    system.element_values(cell, system.ghosted_displacement()),
-                    rs[0],
-                    rs[1],
-                    0);
+                  system.deformation_gradient(cell, rs[0], rs[1], 0);
                 strains[k] = std::log((F * hoop).norm());
               }
           Utilities::MPI::sum(
@@ -103,7 +97,7 @@ namespace meshfrac
         (0.5 * (geometry.inner_radius() + geometry.outer_radius()));
       ShellExplicitSystem system(triangulation,
                                  tube_section(geometry, material),
-                                 material.density,
+                                 material,
                                  tube_director,
                                  [pressure, load_factor](const Point<3> &x,
                                                          const double    t) {
@@ -131,10 +125,10 @@ namespace meshfrac
       const double in_plane_step = system.in_plane_time_step();
       if (root)
         {
-          out << "meshfrac: explicit Mindlin shell (linear kinematics): "
-              << n_cells << " elements, " << system.get_dof_handler().n_dofs()
-              << " unknowns, stable step " << std::setprecision(3)
-              << system.stable_time_step()
+          out << "meshfrac: explicit Mindlin shell (finite rotations, "
+              << material.model << "): " << n_cells << " elements, "
+              << system.get_dof_handler().n_dofs() << " unknowns, stable step "
+              << std::setprecision(3) << system.stable_time_step()
               << " s (shortest edge / in-plane wave speed " << in_plane_step
               << " s)";
           if (parameters.fracture.enable)
@@ -175,29 +169,11 @@ namespace meshfrac
                                const DistributedVector &velocity) {
         ghosted_velocity.copy_locally_owned_data_from(velocity);
         ghosted_velocity.update_ghost_values();
-        Vector<double> damage(n_cells);
-        for (const auto &cell : triangulation.active_cell_iterators())
-          if (cell->is_locally_owned())
-            damage[cell->active_cell_index()] = 1;
-        system.for_each_intact_cell(system.ghosted_displacement(),
-                                    [&](const auto &cell,
-                                        const auto &,
-                                        const auto &) {
-                                      damage[cell->active_cell_index()] = 0;
-                                    });
         solution.write(time,
                        system.get_dof_handler(),
                        system.ghosted_displacement(),
                        ghosted_velocity,
-                       Shell::elastic_cell_fields(
-                         system.model(),
-                         system.elasticity(),
-                         [&](const auto &cell) {
-                           return system.element_values(
-                             cell, system.ghosted_displacement());
-                         },
-                         material.initial_temperature,
-                         damage));
+                       system.cell_fields());
       };
       const ExplicitLoopResult result =
         run_explicit_loop(system, parameters, directory, hooks, out);

@@ -30,6 +30,18 @@ namespace meshfrac
      */
     DirectorFrame
     make_director_frame(const dealii::Tensor<1, 3> &normal);
+
+    /**
+     * The frame @p frame rotated by the finite rotation exp([theta]x) of the
+     * rotation vector @p rotation (Rodrigues' formula: axis theta/|theta|,
+     * angle |theta|), all three vectors alike, then re-orthonormalised
+     * (director normalised, v1 made normal to it, v2 = V x v1) so that
+     * round-off does not accumulate over many steps. A rotation vector
+     * alpha v1 + beta v2 moves the director by -alpha v2 + beta v1 to first
+     * order, as the rotation degrees of freedom do.
+     */
+    DirectorFrame
+    rotated(const DirectorFrame &frame, const dealii::Tensor<1, 3> &rotation);
   } // namespace Shell
 } // namespace meshfrac
 

@@ -118,6 +118,24 @@ namespace meshfrac
       dealii::Tensor<2, 3>
       covariant_to_local(double r, double s, double t) const;
 
+      /**
+       * Add to @p forces the virtual work of the stress vectors P_i
+       * (columns of @p stress_vectors: P[m][i] is component m of the vector
+       * conjugate to the base vector g_i = dx/dr_i) at (r, s, t) for a unit
+       * value of each degree of freedom: f_k += sum_i P_i . dg_i/dq_k, where
+       * dg_i/dq_k is column i of displacement_derivatives()[k] (the
+       * variation of the base vectors of this element's configuration).
+       * With P_i = sum_j S^ij g_j dV this is the internal force of the
+       * contravariant stress S^ij; the same in fewer operations than
+       * forming the derivatives.
+       */
+      void
+      add_virtual_work(double                      r,
+                       double                      s,
+                       double                      t,
+                       const dealii::Tensor<2, 3> &stress_vectors,
+                       PerDof<double>             &forces) const;
+
       /// T @p covariant T^T (see covariant_to_local()).
       static dealii::SymmetricTensor<2, 3>
       to_local(const dealii::Tensor<2, 3>          &T,

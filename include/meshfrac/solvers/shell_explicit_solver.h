@@ -12,11 +12,12 @@ namespace meshfrac
   {
     /**
      * The explicit Mindlin shell run (Solver/Method = Mindlin shell,
-     * Analysis = explicit dynamics, End time > 0), linear kinematics: the
+     * Analysis = explicit dynamics, End time > 0), finite rotations: the
      * tube's mid-surface mesh (create_tube_mid_surface(), tube_section(),
-     * tube_director()) as a ShellExplicitSystem with Material/Density, the
-     * pressure of the Loading model acting on the mid-surface as
-     * p r_i / r_m (dead load), the axial displacement of the mid-surface
+     * tube_director()) as a ShellExplicitSystem with the Material model in
+     * plane stress through the thickness, the pressure of the Loading model
+     * acting on the current mid-surface as p r_i / r_m (follower load; r_i
+     * / r_m of the reference), the axial displacement of the mid-surface
      * held at both ends for Axial constraint = fixed ends (free otherwise),
      * integrated with CentralDifference to the end time. With
      * Fracture/Enable, after every step the cells whose max principal
@@ -25,7 +26,8 @@ namespace meshfrac
      * @p directory the files of run_efg_explicit_dynamics():
      *
      *  - statistics.csv with the same columns; broken_bonds holds the
-     *    number of eroded elements, fragments is 1, the crack columns are 0;
+     *    number of eroded elements, fragments is 1, the crack columns are 0,
+     *    plastic_work the plastic work of all integration points;
      *  - gauges.csv: the true hoop strain ln|F e_theta| on the mid-surface
      *    at every Output/Gauge points entry (gauge_location()), evaluated on
      *    the rank owning the cell of the point;

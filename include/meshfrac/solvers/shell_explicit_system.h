@@ -1,15 +1,16 @@
 #ifndef meshfrac_solvers_shell_explicit_system_h
 #define meshfrac_solvers_shell_explicit_system_h
 
+#include <array>
 #include <deal.II/base/point.h>
-#include <deal.II/base/quadrature.h>
-#include <deal.II/base/symmetric_tensor.h>
 #include <deal.II/dofs/dof_handler.h>
 #include <deal.II/fe/fe_system.h>
-#include <deal.II/lac/full_matrix.h>
 #include <functional>
+#include <meshfrac/material/material_parameters.h>
 #include <meshfrac/shell/element_matrices.h>
+#include <meshfrac/shell/fibre_material.h>
 #include <meshfrac/shell/shell_model.h>
+#include <meshfrac/shell/solution_series.h>
 #include <meshfrac/solvers/explicit_system.h>
 #include <vector>
 
@@ -19,23 +20,41 @@ namespace meshfrac
   {
     /**
      * The Reissner-Mindlin shell (MITC4 elements, Shell::ShellModel) as an
-     * ExplicitSystem for CentralDifference, with linear kinematics:
+     * ExplicitSystem for CentralDifference, geometrically nonlinear (total
+     * Lagrangian degenerated continuum with finite rotations of the nodal
+     * directors) with the bulk material model in plane stress through the
+     * thickness:
      *
      *  - dofs of FESystem(FE_Q<2,3>(1)^5) (u_x, u_y, u_z, alpha, beta per
      *    vertex) on a parallel::shared::Triangulation<2,3> (each rank owns
-     *    the dofs and cells of its subdomain) or a serial one;
+     *    the dofs and cells of its subdomain) or a serial one. The rotation
+     *    dofs accumulate rotation increments about the current axes v1, v2
+     *    of each node's DirectorFrame: every compute_forces() rotates the
+     *    frame of each node by the finite rotation exp([dalpha v1 + dbeta
+     *    v2]x) of the increments since the last call (Shell::rotated()), so
+     *    rotations of any size compose exactly;
+     *  - strains: the Green-Lagrange strain E_ij = (g_i . g_j - G_i . G_j)/2
+     *    of the current and reference base vectors of the degenerated
+     *    continuum x = sum N_a (x_a + t h_a/2 d_a), with the transverse shear
+     *    components E_rt, E_st tied at the MITC4 points (Dvorkin-Bathe:
+     *    locking-free, and a rigid motion leaves E = 0), in the local frame
+     *    of the reference configuration;
+     *  - stress: Shell::FibreMaterial (the Material model of the run in
+     *    plane stress, transverse shear elastic) at the 2 x 2 x n points
+     *    (n thickness points of the section), with its history per point;
+     *    internal force f_k = int S : dE/dq_k dV;
      *  - lumped mass: the row-sum translational mass and the rotary inertia
      *    rho h^3/12 per unit area (Shell::element_lumped_mass()), unscaled;
-     *  - internal force f_int = K u, cell by cell with the element stiffness
-     *    matrices (Shell::element_stiffness(), 2 x 2 x n thickness points);
-     *  - external force: a dead pressure p(x, t) per unit mid-surface area
-     *    along the reference normal (oriented with the directors), consistent
-     *    nodal forces;
-     *  - constraints: chosen displacement components held at zero;
+     *  - external force: a follower pressure p(X, t) (at the reference
+     *    position X of the point) per unit current mid-surface area along
+     *    the current normal (oriented with the directors), 2 x 2 points;
+     *  - constraints: chosen displacement components held at zero
+     *    acceleration;
      *  - stable time step: 2 / max_e omega_e, the largest eigenfrequency of
-     *    each element with its share of the lumped mass (an upper bound of
-     *    the assembled system's, so it covers the in-plane, bending,
-     *    transverse-shear and rotary modes);
+     *    each element's linear elastic stiffness (Young's modulus and
+     *    Poisson's ratio of the section) with its share of the lumped mass
+     *    (an upper bound of the assembled system's, covering the in-plane,
+     *    bending, transverse-shear and rotary modes), computed once;
      *  - erosion: erode() removes a cell's stiffness and its share of the
      *    pressure; its mass stays.
      */
@@ -47,22 +66,32 @@ namespace meshfrac
       using PressureFunction =
         std::function<double(const dealii::Point<3> &, double)>;
       using Predicate = std::function<bool(const dealii::Point<3> &)>;
+      using VelocityFunction =
+        std::function<dealii::Tensor<1, 3>(const dealii::Point<3> &)>;
 
       /// @p triangulation must outlive the system.
-      ShellExplicitSystem(const dealii::Triangulation<2, 3> &triangulation,
-                          const Shell::ShellSection         &section,
-                          double                             density,
+      ShellExplicitSystem(const dealii::Triangulation<2, 3>  &triangulation,
+                          const Shell::ShellSection          &section,
+                          const Material::MaterialParameters &material,
                           const Shell::ShellModel::DirectorFunction &director,
                           const PressureFunction                    &pressure);
 
-      /// Hold displacement component @p component (0, 1, 2) at zero at the
-      /// vertices where @p where holds.
+      /// Hold displacement component @p component (0, 1, 2) at zero
+      /// acceleration at the vertices where @p where holds.
       void
       fix_displacement_component(const Predicate &where,
                                  unsigned int     component);
 
+      /// The initial velocity of the vertices (translations; the rotations
+      /// start at rest). Without it the system starts at rest.
+      void
+      set_initial_velocity(const VelocityFunction &velocity);
+
       void
       initialize_vector(DistributedVector &vector) const override;
+
+      void
+      initial_velocity(DistributedVector &velocity) const override;
 
       const DistributedVector &
       lumped_mass() const override
@@ -100,40 +129,44 @@ namespace meshfrac
         return ghosted_u;
       }
 
-      /// The values of @p vector (with ghosts) on locally owned @p cell's
-      /// element.
-      Shell::ElementValues
-      element_values(const CellIterator      &cell,
-                     const DistributedVector &vector) const;
+      /// The current frame (director and rotation axes) of vertex
+      /// @p vertex_index of a locally owned cell.
+      const Shell::DirectorFrame &
+      director_frame(const unsigned int vertex_index) const
+      {
+        return frames[vertex_index];
+      }
 
       /**
-       * Call @p visit for the locally owned cells that are not eroded with
-       * the element, its values in @p vector (with ghosts).
+       * The deformation gradient dx/dX of the degenerated continuum at
+       * (r, s, t) of locally owned @p cell in the state of the last
+       * compute_forces().
        */
-      void
-      for_each_intact_cell(
-        const DistributedVector                                 &vector,
-        const std::function<void(const CellIterator &,
-                                 const Shell::ShellElement &,
-                                 const Shell::ElementValues &)> &visit) const;
+      dealii::Tensor<2, 3>
+      deformation_gradient(const CellIterator &cell,
+                           double              r,
+                           double              s,
+                           double              t) const;
 
       /**
        * Erode (remove the stiffness and the share of the pressure of) every
-       * intact locally owned cell in which the largest principal stress
-       * C eps of the displacement of the last compute_forces() reaches
-       * @p critical_stress at any integration point (2 x 2 in-plane times
-       * the section's points through the thickness). Returns the number of
-       * cells eroded now on this rank.
+       * intact locally owned cell in which the largest principal Cauchy
+       * stress (Shell::FibreMaterial::cauchy_stress()) of the last
+       * compute_forces() reaches @p critical_stress at any integration
+       * point (2 x 2 in-plane times the section's points through the
+       * thickness). Returns the number of cells eroded now on this rank.
        */
       unsigned int
       erode_overstressed_cells(double critical_stress);
 
-      /// The local plane-stress elasticity of the section.
-      const dealii::SymmetricTensor<4, 3> &
-      elasticity() const
-      {
-        return C;
-      }
+      /**
+       * The output fields of the locally owned cells: the largest von Mises
+       * and max principal Cauchy stress, equivalent plastic strain and
+       * temperature over the cell's integration points, damage 1 for an
+       * eroded cell and 0 otherwise.
+       */
+      Shell::CellFields
+      cell_fields() const;
 
       /// Eroded cells over all ranks. Collective.
       unsigned long long
@@ -156,47 +189,96 @@ namespace meshfrac
       material_volume() const;
 
     private:
+      /// An integration point of a cell, in the reference configuration.
+      struct PointData
+      {
+        /// Natural coordinates.
+        double r, s, t;
+        /// Volume weight |det J| w.
+        double weight;
+        /// ShellElement::covariant_to_local() of the reference.
+        dealii::Tensor<2, 3> to_local;
+        /// The reference metric G_i . G_j.
+        dealii::SymmetricTensor<2, 3> metric;
+        Shell::FibrePointState        state;
+      };
+
+      /// The reference values of the MITC4 tying points at one thickness
+      /// coordinate t: G_r . G_t at (0, -1), (0, 1); G_s . G_t at (-1, 0),
+      /// (1, 0).
+      struct TyingData
+      {
+        double                t;
+        std::array<double, 4> metric;
+      };
+
       /// What a locally owned cell needs at every step.
       struct CellData
       {
         CellIterator                                 cell;
         std::vector<dealii::types::global_dof_index> dofs;
-        dealii::FullMatrix<double>                   stiffness;
-        /// The mid-surface Gauss points of the pressure and, per point,
-        /// the consistent force of a unit pressure on each dof.
-        std::vector<dealii::Point<3>>                    load_points;
-        std::vector<Shell::ShellElement::PerDof<double>> load_weights;
-        /// The local stress components (row 6 q + i: independent component
-        /// i of C eps at integration point q) of each dof; built by the
-        /// first erode_overstressed_cells().
-        dealii::FullMatrix<double> stress_matrix;
-        double                     volume = 0;
-        bool                       eroded = false;
+        double                                       thickness = 0;
+        /// The points, 4 in-plane points per thickness level, level by
+        /// level; one TyingData per level.
+        std::vector<PointData> points;
+        std::vector<TyingData> tying;
+        /// The reference positions of the 2 x 2 mid-surface points of the
+        /// pressure and the orientation (+1 or -1) of g_r x g_s there
+        /// relative to the directors.
+        std::vector<dealii::Point<3>> load_points;
+        double                        orientation = 1;
+        double                        volume      = 0;
+        bool                          eroded      = false;
       };
-
-      /// The stress matrix of CellData for @p cell at @p quadrature.
-      dealii::FullMatrix<double>
-      stress_matrix(const CellIterator          &cell,
-                    const dealii::Quadrature<3> &quadrature) const;
 
       /// The data of a locally owned cell.
       const CellData &
       data(const CellIterator &cell) const;
 
-      const dealii::Triangulation<2, 3>  &triangulation;
-      const Shell::ShellModel             shell_model;
-      const double                        density;
-      const PressureFunction              pressure;
-      const dealii::SymmetricTensor<4, 3> C;
-      const dealii::FESystem<2, 3>        fe;
-      dealii::DoFHandler<2, 3>            dof_handler;
-      std::vector<CellData>               cells;
+      /// The element of @p data's cell in the current configuration (last
+      /// displacement and frames).
+      Shell::ShellElement
+      current_element(const CellData &data) const;
+
+      /// Rotate the frames by the rotation increments of ghosted_u.
+      void
+      update_frames();
+
+      /// Add the internal force of @p data's cell to @p forces, updating
+      /// the states of its points; returns the plastic work of the step.
+      double
+      add_internal_force(CellData                            &data,
+                         const Shell::ShellElement           &current,
+                         double                               time_step,
+                         Shell::ShellElement::PerDof<double> &forces) const;
+
+      const dealii::Triangulation<2, 3> &triangulation;
+      const Shell::ShellModel            shell_model;
+      const Shell::FibreMaterial         material;
+      const PressureFunction             pressure;
+      const dealii::FESystem<2, 3>       fe;
+      dealii::DoFHandler<2, 3>           dof_handler;
+      std::vector<CellData>              cells;
       /// Index into cells of each active cell (invalid if not owned).
-      std::vector<unsigned int>                    cell_index;
+      std::vector<unsigned int> cell_index;
+      /// The current frame of each vertex (those of locally owned cells).
+      std::vector<Shell::DirectorFrame> frames;
+      /// The vertices of locally owned cells with their alpha and beta
+      /// dofs and the values of these at the last frame update.
+      struct Node
+      {
+        unsigned int                                   vertex;
+        std::array<dealii::types::global_dof_index, 2> dofs;
+        std::array<double, 2>                          rotation;
+      };
+      std::vector<Node>                            nodes;
       DistributedVector                            mass;
       DistributedVector                            ghosted_u;
       std::vector<dealii::types::global_dof_index> constrained_dofs;
+      VelocityFunction                             velocity_function;
       double                                       critical_time_step = 0;
+      /// Plastic work of the locally owned cells so far [J].
+      double plastic_work = 0;
     };
   } // namespace Solvers
 } // namespace meshfrac
