@@ -63,11 +63,28 @@ namespace meshfrac
     {
       const Tensor<2, 3> old_stretch(state.stretch);
       const double       temperature = state.material.temperature;
-      const double       slope       = elasticity.bulk_modulus(temperature) +
-                           4. / 3. * elasticity.shear_modulus(temperature);
+      const double       bulk        = elasticity.bulk_modulus(temperature),
+                   shear             = elasticity.shear_modulus(temperature);
+      // d tau_33 / d ln(lambda) of an elastic step.
+      const double slope = bulk + 4. / 3. * shear;
 
-      // Secant iterations on y = ln(lambda) for tau_33(y) = 0.
-      double                       y     = std::log(state.stretch[2][2]);
+      // The elastic predictor of y = ln(lambda): tau_33 + lambda_L tr(d eps)
+      // + 2 G d eps_33 = 0 with the mid-step strain increment of the
+      // Hughes-Winget update, tr(dU_p U_mid^-1) in the plane and
+      // 2 tanh(dy / 2) along the fibre (exact for an elastic step, so that
+      // an elastic point needs one model update).
+      const Tensor<2, 3> plane     = plane_stretch(strain, 1);
+      Tensor<2, 3>       old_plane = old_stretch;
+      old_plane[2][2]              = 1;
+      const double in_plane_increment =
+        trace((plane - old_plane) * invert(0.5 * (plane + old_plane)));
+      const double fibre_increment =
+        -(state.material.kirchhoff_stress[2][2] +
+          (bulk - 2. / 3. * shear) * in_plane_increment) /
+        slope;
+      // Secant iterations on y for tau_33(y) = 0.
+      double y =
+        std::log(state.stretch[2][2]) + 2 * std::atanh(0.5 * fibre_increment);
       double                       y_old = 0, residual_old = 0;
       Material::MaterialPointState material;
       Tensor<2, 3>                 stretch, first_piola;
@@ -100,7 +117,9 @@ namespace meshfrac
       state.material = material;
       state.stretch  = symmetrize(stretch);
       plastic_work += work;
-      const double G = elasticity.shear_modulus(material.temperature);
+      const double G            = material.temperature == temperature ?
+                                    shear :
+                                    elasticity.shear_modulus(material.temperature);
       state.transverse_shear[0] = 2 * shear_correction * G * strain[0][2];
       state.transverse_shear[1] = 2 * shear_correction * G * strain[1][2];
 

@@ -45,9 +45,11 @@ namespace meshfrac
      *    stretch of the in-plane deformation: a rigid rotation of the shell
      *    does not reach the material at all), with the thickness stretch
      *    lambda chosen such that tau_33 = 0 (plane stress along the fibre).
-     *    lambda is found by secant iterations on ln lambda, started from the
-     *    last step's lambda with the elastic slope K + 4 G / 3 of tau_33, to
-     *    |tau_33| <= 1e-10 E0 (a handful of model updates);
+     *    lambda is found by secant iterations on ln lambda to |tau_33| <=
+     *    1e-10 E0, started from the elastic predictor (exact for an elastic
+     *    step of the hypoelastic models: one model update) and continued
+     *    first with the elastic slope K + 4 G / 3 of tau_33 (plastic points:
+     *    a few updates);
      *  - since U has no transverse shear part, the material's stress has
      *    none; the transverse shear is linear elastic, S_a3 = 2 k G(T) E_a3
      *    with the shear correction factor k and the shear modulus at the

@@ -11,9 +11,11 @@ namespace meshfrac
   namespace Shell
   {
     /**
-     * The section of the shell: isotropic linear elastic material,
-     * thickness by material id of the mid-surface cells, and the numbers of
-     * its integration.
+     * The section of the shell: isotropic linear elastic constants (the
+     * material of the static solver; the explicit solver takes its
+     * material from a Material::MaterialModel and these constants for its
+     * stable time step only), thickness by material id of the mid-surface
+     * cells, and the numbers of its integration.
      */
     struct ShellSection
     {
