@@ -77,15 +77,13 @@ namespace meshfrac
         Shell::plane_stress_elasticity(section.youngs_modulus,
                                        section.poissons_ratio,
                                        section.shear_correction);
-      const auto                order          = Shell::element_dof_order(fe);
-      double                    largest_omega2 = 0;
-      const auto                n_points       = section.n_thickness_points;
-      const QGauss<2>           in_plane(2);
-      const QGauss<1>           through(n_points);
-      const double              density = material.density();
-      const unsigned int        no_node = numbers::invalid_unsigned_int;
-      std::vector<unsigned int> node_of_vertex(triangulation.n_vertices(),
-                                               no_node);
+      const auto        order          = Shell::element_dof_order(fe);
+      double            largest_omega2 = 0;
+      const auto        n_points       = section.n_thickness_points;
+      const QGauss<2>   in_plane(2);
+      const QGauss<1>   through(n_points);
+      const double      density = material.density();
+      std::vector<bool> has_node(triangulation.n_vertices(), false);
       frames.resize(triangulation.n_vertices());
       cell_index.assign(triangulation.n_active_cells(),
                         numbers::invalid_unsigned_int);
@@ -146,11 +144,11 @@ namespace meshfrac
             for (unsigned int v = 0; v < ShellElement::n_nodes; ++v)
               {
                 const unsigned int vertex = cell->vertex_index(v);
-                if (node_of_vertex[vertex] == no_node)
+                if (!has_node[vertex])
                   {
-                    node_of_vertex[vertex] = nodes.size();
-                    frames[vertex]         = shell_model.frame(vertex);
-                    const unsigned int k   = v * ShellElement::dofs_per_node;
+                    has_node[vertex]     = true;
+                    frames[vertex]       = shell_model.frame(vertex);
+                    const unsigned int k = v * ShellElement::dofs_per_node;
                     nodes.push_back({vertex,
                                      {{data.dofs[k + 3], data.dofs[k + 4]}},
                                      {{0, 0}}});
