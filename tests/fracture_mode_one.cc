@@ -73,8 +73,9 @@ main(int argc, char **argv)
   log.check(growth >= 4, "crack grows by at least 4 spacings");
   log.check(deviation <= 1, "path within one spacing of the line");
   log.check(tilt < M_PI / 6, "facets normal to the load");
-  // Not asserted yet (doc/fracture.md): the grown crack's faces still carry
-  // about twice the remote traction.
+  // Not asserted (doc/fracture.md): at 12 us the grown crack has just run
+  // and its faces ring, 2.6 x the remote traction at this instant;
+  // fracture_traction_free asserts the faces of a stationary crack.
   log << "points next to the grown crack's faces: " << reference.n_face_points
       << ", their mean |sigma_nn| / remote traction (not asserted): "
       << std::setprecision(1)

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 #include <meshfrac/efg/visibility.h>
 
@@ -63,6 +64,52 @@ namespace meshfrac
           return false;
         const double t = (e2 * q) / det;
         return t > 1e-10 && t < 1 - 1e-10;
+      }
+
+      /// The point of the closed box nearest to @p x.
+      template <int dim>
+      Point<dim>
+      nearest_point_of_box(const Point<dim> &x, const BoundingBox<dim> &box)
+      {
+        Point<dim> result;
+        for (unsigned int d = 0; d < dim; ++d)
+          result[d] = std::clamp(x[d],
+                                 box.get_boundary_points().first[d],
+                                 box.get_boundary_points().second[d]);
+        return result;
+      }
+
+      /// The point of the closed triangle nearest to @p x (Ericson,
+      /// Real-Time Collision Detection, 5.1.5: the Voronoi regions of the
+      /// corners, the edges and the face).
+      Point<3>
+      nearest_point_of_triangle(const Point<3>                &x,
+                                const std::array<Point<3>, 3> &tri)
+      {
+        const Point<3> &a = tri[0], &b = tri[1], &c = tri[2];
+        const Tensor<1, 3> ab = b - a, ac = c - a, ap = x - a;
+        const double       d1 = ab * ap, d2 = ac * ap;
+        if (d1 <= 0 && d2 <= 0)
+          return a;
+        const Tensor<1, 3> bp = x - b;
+        const double       d3 = ab * bp, d4 = ac * bp;
+        if (d3 >= 0 && d4 <= d3)
+          return b;
+        const double vc = d1 * d4 - d3 * d2;
+        if (vc <= 0 && d1 >= 0 && d3 <= 0)
+          return a + d1 / (d1 - d3) * ab;
+        const Tensor<1, 3> cp = x - c;
+        const double       d5 = ab * cp, d6 = ac * cp;
+        if (d6 >= 0 && d5 <= d6)
+          return c;
+        const double vb = d5 * d2 - d1 * d6;
+        if (vb <= 0 && d2 >= 0 && d6 <= 0)
+          return a + d2 / (d2 - d6) * ac;
+        const double va = d3 * d6 - d5 * d4;
+        if (va <= 0 && d4 - d3 >= 0 && d5 - d6 >= 0)
+          return b + (d4 - d3) / ((d4 - d3) + (d5 - d6)) * (c - b);
+        const double denominator = 1 / (va + vb + vc);
+        return a + vb * denominator * ab + vc * denominator * ac;
       }
     } // namespace
 
@@ -130,6 +177,43 @@ namespace meshfrac
             return true;
         }
       return false;
+    }
+
+
+
+    template <int dim>
+    std::optional<typename Visibility<dim>::ObstaclePoint>
+    Visibility<dim>::nearest_point(const Point<dim>  &x,
+                                   const double       radius,
+                                   const unsigned int n_first) const
+    {
+      static_assert(dim == 3, "crack facets are triangles in 3D");
+      BoundingBox<dim> reach(std::make_pair(x, x));
+      reach.extend(radius);
+      std::optional<ObstaclePoint> nearest;
+      double                       distance = radius;
+      for (auto it = tree.qbegin(bgi::intersects(reach)); it != tree.qend();
+           ++it)
+        if (const unsigned int o = it->second; o < n_first)
+          {
+            ObstaclePoint candidate;
+            if (is_facet[o])
+              {
+                const auto &tri  = triangles[triangle_of[o]];
+                candidate.point  = nearest_point_of_triangle(x, tri);
+                candidate.normal = cross_product_3d(tri[1] - tri[0],
+                                                    tri[2] - tri[0]);
+                candidate.normal /= candidate.normal.norm();
+              }
+            else
+              candidate.point = nearest_point_of_box(x, boxes[o]);
+            if (x.distance(candidate.point) <= distance)
+              {
+                distance = x.distance(candidate.point);
+                nearest  = candidate;
+              }
+          }
+      return nearest;
     }
 
 

@@ -47,19 +47,60 @@ namespace meshfrac
 
 
 
+    namespace
+    {
+      /**
+       * The rectangle from @p from to @p to, 2 @p half_width wide in the
+       * direction normal to both @p normal and the rectangle's axis, as two
+       * triangles; empty if the end points coincide.
+       */
+      std::vector<std::array<Point<3>, 3>>
+      strip(const Point<3>     &from,
+            const Point<3>     &to,
+            const double        half_width,
+            const Tensor<1, 3> &normal)
+      {
+        const Tensor<1, 3> along  = to - from;
+        const double       length = along.norm();
+        if (!(length > 1e-12 * half_width))
+          return {};
+        const Tensor<1, 3> across =
+          half_width * cross_product_3d(normal, along / length);
+        const Point<3> a0 = from + across, a1 = from - across;
+        const Point<3> b0 = to + across, b1 = to - across;
+        return {{{a0, a1, b1}}, {{a0, b1, b0}}};
+      }
+    } // namespace
+
+
+
     std::vector<std::array<Point<3>, 3>>
     bridge_triangles(const CrackFacet &host, const CrackFacet &facet)
     {
       Tensor<1, 3> along = facet.centre - host.centre;
       along -= (along * host.normal) * host.normal;
-      const double length = along.norm();
-      if (!(length > 1e-12 * host.radius))
+      return strip(host.centre,
+                   host.centre + along,
+                   std::min(host.radius, facet.radius),
+                   host.normal);
+    }
+
+
+
+    std::vector<std::array<Point<3>, 3>>
+    junction_triangles(const CrackFacet &facet, const Point<3> &obstacle)
+    {
+      const Tensor<1, 3> along  = obstacle - facet.centre;
+      const double       length = along.norm();
+      // Within 45 degrees of the normal the obstacle lies across the
+      // facet's plane, not ahead of it in the crack surface.
+      if (!(length > 1e-12 * facet.radius) ||
+          std::abs(along * facet.normal) > std::sqrt(0.5) * length)
         return {};
-      const Tensor<1, 3> across = std::min(host.radius, facet.radius) *
-                                  cross_product_3d(host.normal, along / length);
-      const Point<3> a0 = host.centre + across, a1 = host.centre - across;
-      const Point<3> b0 = facet.centre + across, b1 = facet.centre - across;
-      return {{{a0, a1, b1}}, {{a0, b1, b0}}};
+      return strip(facet.centre,
+                   obstacle + (junction_overlap * facet.radius / length) * along,
+                   facet.radius,
+                   facet.normal);
     }
   } // namespace Fracture
 } // namespace meshfrac

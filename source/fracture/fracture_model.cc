@@ -1,6 +1,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
+#include <optional>
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/symmetric_tensor.h>
 #include <meshfrac/fracture/fracture_model.h>
@@ -59,10 +61,12 @@ namespace meshfrac
       : parameters(parameters)
       , sigma_c(parameters.critical_stress_factor * yield_stress)
       , by_stress(parameters.criterion == "max principal stress")
+      , at_quadrature_points(parameters.criterion_stress == "quadrature point")
       , nominal_critical_value(by_stress ? sigma_c :
                                            parameters.critical_plastic_strain)
       , system(system)
       , visibility(visibility)
+      , n_initial_obstacles(visibility.n_obstacles())
     {
       bond_network.build(system.neighbour_search(), visibility);
       std::vector<std::pair<Point<3>, unsigned int>> points;
@@ -163,15 +167,18 @@ namespace meshfrac
       const unsigned int rank = Utilities::MPI::this_mpi_process(comm);
 
       // This rank's candidates: points where the criterion is met. The
-      // criterion (physics.md: the stress at the particles) and the crack
-      // plane use the smoothed stress: at the quadrature points around a
-      // crack tip the raw stress has its maximum off the crack's plane and
-      // principal directions tilted by the tip field (by up to 60 degrees).
-      // The smoothed stress is (nearly: the MLS functions are almost
-      // non-negative) a convex combination of the raw stresses, so its max
-      // principal value cannot reach the critical value while every raw one
-      // stays below smoothing_margin times it: skip the projection then.
-      // This check runs every step, so it uses the cheap upper bound
+      // crack plane, and by default the criterion (physics.md: the stress
+      // at the particles), use the smoothed stress: at the quadrature
+      // points around a crack tip the raw stress has its maximum off the
+      // crack's plane and principal directions tilted by the tip field (by
+      // up to 60 degrees). With Criterion stress = quadrature point the
+      // criterion reads the raw stress. The smoothed stress is (nearly: the
+      // MLS functions are almost non-negative) a convex combination of the
+      // raw stresses, so its max principal value cannot reach the critical
+      // value while every raw one stays below smoothing_margin times it;
+      // the raw one cannot while the bound below stays below it: skip the
+      // projection then. This check runs every step, so it uses the cheap
+      // upper bound
       // sigma_1 <= tr(sigma) / 3 + sqrt(2/3) |dev(sigma)| instead of an
       // eigenvalue solve per point.
       if (by_stress)
@@ -186,7 +193,8 @@ namespace meshfrac
                   std::sqrt(2. / 3.) * deviator(sigma).norm();
                 largest = std::max(largest, bound / critical_value(q));
               }
-          if (Utilities::MPI::max(largest, comm) < smoothing_margin)
+          if (Utilities::MPI::max(largest, comm) <
+              (at_quadrature_points ? 1. : smoothing_margin))
             return 0;
         }
       const std::vector<SymmetricTensor<2, 3>> stress =
@@ -195,9 +203,10 @@ namespace meshfrac
       for (unsigned int q = 0; q < system.n_local_points(); ++q)
         if (system.is_active(q))
           {
-            const double value = by_stress ?
-                                   eigenvalues(stress[q])[0] :
-                                   system.equivalent_plastic_strain(q);
+            const double value =
+              !by_stress           ? system.equivalent_plastic_strain(q) :
+              at_quadrature_points ? eigenvalues(system.cauchy_stress(q))[0] :
+                                     eigenvalues(stress[q])[0];
             if (value >= critical_value(q))
               local_candidates.emplace_back(q, value / critical_value(q));
           }
@@ -254,44 +263,120 @@ namespace meshfrac
       std::vector<BoundingBox<3>> regions;
       for (const auto &record : candidates)
         {
-          Point<3>     x(record[1], record[2], record[3]);
-          unsigned int host;
-          if (shielded(x, host))
-            continue;
           CrackFacet facet;
-          facet.centre = x;
+          facet.centre = Point<3>(record[1], record[2], record[3]);
           for (unsigned int d = 0; d < 3; ++d)
             facet.normal[d] = record[4 + d];
           facet.radius         = record[7];
           facet.tributary_area = record[8];
           facet.time           = time;
-          BoundingBox<3> box(std::make_pair(x, x));
-          for (const auto &triangle : facet.triangles())
-            box.merge_with(visibility.add_facet(triangle));
-          if (host != numbers::invalid_unsigned_int)
-            for (const auto &triangle :
-                 bridge_triangles(all_facets[host], facet))
-              box.merge_with(visibility.add_facet(triangle));
-          regions.push_back(box);
-          facet_tree.insert(std::make_pair(x, all_facets.size()));
-          max_facet_radius = std::max(max_facet_radius, facet.radius);
-          all_facets.push_back(facet);
-          const bool mine = record[9] == rank;
-          local_point_of_facet.push_back(
-            mine ? static_cast<unsigned int>(record[10]) :
-                   numbers::invalid_unsigned_int);
-          if (mine)
-            system.deactivate(local_point_of_facet.back());
-          deactivate_points_on(facet);
+          insert(facet,
+                 record[9] == rank ? static_cast<unsigned int>(record[10]) :
+                                     numbers::invalid_unsigned_int,
+                 regions);
         }
-      if (regions.empty())
-        return 0;
+      rebuild(regions);
+      return regions.size();
+    }
 
+
+
+    unsigned int
+    FractureModel::cut(const std::vector<CrackFacet> &facets)
+    {
+      std::vector<BoundingBox<3>> regions;
+      for (const CrackFacet &facet : facets)
+        insert(facet, numbers::invalid_unsigned_int, regions);
+      rebuild(regions);
+      return regions.size();
+    }
+
+
+
+    void
+    FractureModel::insert(CrackFacet                   facet,
+                          const unsigned int           failed_point,
+                          std::vector<BoundingBox<3>> &regions)
+    {
+      unsigned int host;
+      if (shielded(facet.centre, host))
+        return;
+      // The first facet of a crack that starts at an initial obstacle: a
+      // pre-existing crack is continued in its plane (as an extension
+      // continues its host) if the facet lies within half its radius of
+      // that plane - the first rows of quadrature points lie off a crack's
+      // plane -, and the facet is joined to the obstacle.
+      std::optional<EFG::Visibility<3>::ObstaclePoint> obstacle;
+      if (host == numbers::invalid_unsigned_int)
+        obstacle = visibility.nearest_point(facet.centre,
+                                            2 * facet.radius,
+                                            n_initial_obstacles);
+      if (obstacle)
+        {
+          const double offset =
+            (facet.centre - obstacle->point) * obstacle->normal;
+          if (std::abs(offset) <= 0.5 * facet.radius)
+            facet.centre -= offset * obstacle->normal;
+        }
+      BoundingBox<3> box(std::make_pair(facet.centre, facet.centre));
+      const auto     add = [&](const auto &triangles) {
+        for (const auto &triangle : triangles)
+          box.merge_with(visibility.add_facet(triangle));
+      };
+      add(facet.triangles());
+      if (host != numbers::invalid_unsigned_int)
+        add(bridge_triangles(all_facets[host], facet));
+      else if (obstacle)
+        add(junction_triangles(facet, obstacle->point));
+      regions.push_back(box);
+      facet_tree.insert(std::make_pair(facet.centre, all_facets.size()));
+      max_facet_radius = std::max(max_facet_radius, facet.radius);
+      all_facets.push_back(facet);
+      local_point_of_facet.push_back(failed_point);
+      if (failed_point != numbers::invalid_unsigned_int)
+        system.deactivate(failed_point);
+      deactivate_points_on(facet);
+    }
+
+
+
+    void
+    FractureModel::rebuild(const std::vector<BoundingBox<3>> &regions)
+    {
+      if (regions.empty())
+        return;
       system.rebuild_near(regions, parameters.conditioning_ratio);
       for (EFG::ShapeTable<3> *table : attached)
         table->update(regions);
       bond_network.break_blocked(visibility, regions);
-      return regions.size();
+    }
+
+
+
+    FractureModel::Peaks
+    FractureModel::peaks() const
+    {
+      const std::vector<SymmetricTensor<2, 3>> smoothed =
+        system.smoothed_stresses();
+      Peaks peaks;
+      peaks.quadrature_stress = peaks.smoothed_stress =
+        -std::numeric_limits<double>::max();
+      for (unsigned int q = 0; q < system.n_local_points(); ++q)
+        if (system.is_active(q))
+          {
+            peaks.quadrature_stress =
+              std::max(peaks.quadrature_stress,
+                       eigenvalues(system.cauchy_stress(q))[0]);
+            peaks.smoothed_stress =
+              std::max(peaks.smoothed_stress, eigenvalues(smoothed[q])[0]);
+            peaks.plastic_strain = std::max(peaks.plastic_strain,
+                                            system.equivalent_plastic_strain(q));
+          }
+      const MPI_Comm comm     = system.particles().get_communicator();
+      peaks.quadrature_stress = Utilities::MPI::max(peaks.quadrature_stress, comm);
+      peaks.smoothed_stress   = Utilities::MPI::max(peaks.smoothed_stress, comm);
+      peaks.plastic_strain    = Utilities::MPI::max(peaks.plastic_strain, comm);
+      return peaks;
     }
 
 

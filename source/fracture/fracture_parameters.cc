@@ -25,6 +25,18 @@ namespace meshfrac
           "Critical stress factor x Material/Yield stress (paper), or the "
           "equivalent plastic strain reaches Critical plastic strain.");
         prm.declare_entry(
+          "Criterion stress",
+          "smoothed",
+          Selection("smoothed|quadrature point"),
+          "Which stress the max principal stress criterion reads: the "
+          "smoothed stress (the quadrature stresses projected to the "
+          "particles and interpolated back: an average over about a support "
+          "radius), or the stress of the quadrature point itself (the "
+          "stress at the integration points, as in nodal integration where "
+          "they are the particles; resolves a notch root smaller than the "
+          "supports). The crack plane is normal to the principal direction "
+          "of the smoothed stress in both cases.");
+        prm.declare_entry(
           "Critical stress factor",
           "3.0",
           Double(),
@@ -90,6 +102,7 @@ namespace meshfrac
       {
         enable                  = prm.get_bool("Enable");
         criterion               = prm.get("Criterion");
+        criterion_stress        = prm.get("Criterion stress");
         critical_stress_factor  = prm.get_double("Critical stress factor");
         critical_plastic_strain = prm.get_double("Critical plastic strain");
         critical_value_scatter  = prm.get_double("Critical value scatter");

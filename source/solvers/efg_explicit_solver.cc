@@ -292,6 +292,10 @@ namespace meshfrac
       std::uint64_t             broken_bonds = 0;
       unsigned int              fragments    = 1;
       Fracture::CrackStatistics crack;
+      // The largest values of the criterion's fields at the solution
+      // output times, for the summary (how close the run came to failure;
+      // at the output times, as the smoothed stress costs a projection).
+      Fracture::FractureModel::Peaks peaks;
 
       ExplicitLoopHooks hooks;
       hooks.after_step = [&](const CentralDifference::StepInfo &info) {
@@ -339,6 +343,13 @@ namespace meshfrac
                                     system.particles().n_locally_owned(), 0.));
         if (fracture)
           {
+            const auto now = fracture->peaks();
+            peaks.quadrature_stress =
+              std::max(peaks.quadrature_stress, now.quadrature_stress);
+            peaks.smoothed_stress =
+              std::max(peaks.smoothed_stress, now.smoothed_stress);
+            peaks.plastic_strain =
+              std::max(peaks.plastic_strain, now.plastic_strain);
             const auto [facets, displacements] = fracture->owned_facets();
             crack_output.write(time, facets, displacements);
           }
@@ -365,6 +376,10 @@ namespace meshfrac
           summary.set("crack_upstream", crack.upstream);
           summary.set("crack_downstream", crack.downstream);
           summary.set("crack_angle", crack.angle_degrees);
+          summary.set("peak_quadrature_principal_stress",
+                      peaks.quadrature_stress);
+          summary.set("peak_smoothed_principal_stress", peaks.smoothed_stress);
+          summary.set("peak_equivalent_plastic_strain", peaks.plastic_strain);
           if (!fracture->facets().empty())
             {
               const auto &facet = fracture->facets().front();

@@ -6,6 +6,7 @@
 #include <deal.II/base/point.h>
 #include <deal.II/numerics/rtree.h>
 #include <meshfrac/geometry/geometry_parameters.h>
+#include <optional>
 #include <vector>
 
 namespace meshfrac
@@ -56,6 +57,25 @@ namespace meshfrac
       /// True if the open segment @p a -- @p b passes through an obstacle.
       bool
       blocked(const dealii::Point<dim> &a, const dealii::Point<dim> &b) const;
+
+      /// A point of an obstacle, and the unit normal of a facet obstacle
+      /// (zero for a void).
+      struct ObstaclePoint
+      {
+        dealii::Point<dim>     point;
+        dealii::Tensor<1, dim> normal;
+      };
+
+      /**
+       * The point nearest to @p x of the obstacles with an index below
+       * @p n_first (the first ones added: the notch and pre-existing cracks
+       * before any crack facet; a void counts with its shrunk box), if one
+       * lies within @p radius of @p x.
+       */
+      std::optional<ObstaclePoint>
+      nearest_point(const dealii::Point<dim> &x,
+                    double                    radius,
+                    unsigned int              n_first) const;
 
     private:
       /// Box (shrunk) of every obstacle, and for facets the triangle.

@@ -49,6 +49,25 @@ namespace meshfrac
      */
     std::vector<std::array<dealii::Point<3>, 3>>
     bridge_triangles(const CrackFacet &host, const CrackFacet &facet);
+
+    /// How far, in facet radii, a junction strip reaches beyond the
+    /// obstacle's nearest point into the obstacle (see junction_triangles()).
+    constexpr double junction_overlap = 0.25;
+
+    /**
+     * The strip that joins @p facet, the first facet of a crack, to the
+     * obstacle it starts at (the notch or a pre-existing crack, a
+     * visibility obstacle and no facet), whose point nearest to the facet's
+     * centre is @p obstacle: the rectangle from the centre to that point and
+     * junction_overlap facet radii on into the obstacle (so that the strip
+     * and the obstacle overlap instead of meeting along an edge), as wide
+     * as the facet's diameter, in the plane spanned by that line and the
+     * facet's plane. Empty if the obstacle point lies within 45 degrees of
+     * the facet's normal (the obstacle lies across the facet's plane, not
+     * ahead of it in the crack surface) or on its centre.
+     */
+    std::vector<std::array<dealii::Point<3>, 3>>
+    junction_triangles(const CrackFacet &facet, const dealii::Point<3> &obstacle);
   } // namespace Fracture
 } // namespace meshfrac
 

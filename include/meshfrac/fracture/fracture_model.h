@@ -78,6 +78,32 @@ namespace meshfrac
       unsigned int
       evaluate(unsigned int step, double time);
 
+      /**
+       * Cut @p facets (the same list on every rank, in the reference
+       * configuration) into the body as if their points had failed, one
+       * after the other, with the same shielding, strips and deactivated
+       * points on the facets as grown cracks (a prescribed crack; no point
+       * is the failed one). Returns the number of facets inserted.
+       * Collective.
+       */
+      unsigned int
+      cut(const std::vector<CrackFacet> &facets);
+
+      /// The largest values of the criterion's fields now.
+      struct Peaks
+      {
+        /// Max principal Cauchy stress of the quadrature points [Pa].
+        double quadrature_stress = 0;
+        /// Max principal value of the smoothed stress [Pa].
+        double smoothed_stress = 0;
+        double plastic_strain  = 0;
+      };
+
+      /// The largest values over the active points of all ranks (the
+      /// same on every rank). Collective.
+      Peaks
+      peaks() const;
+
       /// All crack facets so far (the same on every rank).
       const std::vector<CrackFacet> &
       facets() const
@@ -120,6 +146,25 @@ namespace meshfrac
       shielded(dealii::Point<3> &x, unsigned int &host) const;
 
       /**
+       * Put @p facet (the same on every rank) into the crack surface unless
+       * shielded(): its triangles, and the strip that joins it to the facet
+       * it extends, or, for the first facet of a crack, to an initial
+       * obstacle (notch, pre-existing crack) within its diameter of its
+       * centre (junction_triangles()); deactivate local point
+       * @p failed_point (if valid) and the points on the facet. Appends the
+       * box of the new triangles to @p regions.
+       */
+      void
+      insert(CrackFacet                               facet,
+             unsigned int                             failed_point,
+             std::vector<dealii::BoundingBox<3>>      &regions);
+
+      /// Rebuild what the facets in @p regions affect: the shape tables
+      /// (system and attached) and the bonds.
+      void
+      rebuild(const std::vector<dealii::BoundingBox<3>> &regions);
+
+      /**
        * Deactivate the active local points on @p facet: inside its disc and
        * within the band of its plane in which shielded points may fail.
        * Such points lie on the crack surface; their supports are not cut
@@ -137,10 +182,14 @@ namespace meshfrac
       const double             sigma_c;
       /// Criterion = max principal stress (else equivalent plastic strain).
       const bool by_stress;
+      /// Criterion stress = quadrature point (else smoothed).
+      const bool at_quadrature_points;
       /// The critical value of the criterion before any scatter.
       const double                      nominal_critical_value;
       Solvers::EFGExplicitSystem       &system;
       EFG::Visibility<3>               &visibility;
+      /// The obstacles before any facet (notch, pre-existing cracks).
+      const unsigned int                n_initial_obstacles;
       std::vector<EFG::ShapeTable<3> *> attached;
       BondNetwork                       bond_network;
       std::vector<double>               particle_masses;

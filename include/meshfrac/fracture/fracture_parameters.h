@@ -18,6 +18,9 @@ namespace meshfrac
       bool enable = true;
       /// "max principal stress" (default) or "equivalent plastic strain".
       std::string criterion               = "max principal stress";
+      /// "smoothed" (default) or "quadrature point": the stress of the
+      /// max principal stress criterion.
+      std::string criterion_stress        = "smoothed";
       double      critical_stress_factor  = 3.0;
       double      critical_plastic_strain = 1.0;
       /// Relative half-width of the uniform scatter of the critical value.
