@@ -121,6 +121,46 @@ namespace
     log.check(measures.boundary_areas.count(numbers::invalid_boundary_id) == 0,
               label + " every boundary face has one of the named boundary ids");
   }
+
+  /**
+   * Geometry @p geometry refined near its notch (Mesh/Notch refinement
+   * levels = 1): the refined cells are split at the midpoints of their
+   * straight edges and bilinear faces, so the volume and the boundary areas
+   * are those of the unrefined mesh to round-off (1e-12); each refined cell
+   * becomes 8, and the smallest cell diameter halves (the smallest cells
+   * are the slot's, which lie in the refined zone).
+   */
+  void
+  check_notch_refinement(meshfrac_test::Log                 &log,
+                         const Geometry::GeometryParameters &geometry)
+  {
+    const std::string msh = "refined.msh";
+    run_on_root(MPI_COMM_WORLD,
+                [&]() { Geometry::write_notched_tube_mesh(geometry, msh); });
+    parallel::distributed::Triangulation<3> coarse(MPI_COMM_WORLD),
+      refined(MPI_COMM_WORLD);
+    Geometry::read_background_mesh(msh, coarse);
+    Geometry::read_background_mesh(msh, refined);
+    Geometry::GeometryParameters once = geometry;
+    once.notch_refinement_levels      = 1;
+    Geometry::refine_near_notch(once, refined);
+    const auto before = Geometry::measure_mesh(coarse);
+    const auto after  = Geometry::measure_mesh(refined);
+    log << "notch refinement: " << before.n_cells << " -> " << after.n_cells
+        << " cells, smallest diameter ratio "
+        << after.min_cell_diameter / before.min_cell_diameter << '\n';
+    log.check((after.n_cells - before.n_cells) % 7 == 0 &&
+                after.n_cells > before.n_cells,
+              "refined cells become 8");
+    log.check(std::abs(after.min_cell_diameter / before.min_cell_diameter -
+                       0.5) < 1e-12,
+              "the smallest cells are halved");
+    bool same = std::abs(after.material_volume / before.material_volume -
+                         1) < 1e-12;
+    for (const auto &[id, area] : before.boundary_areas)
+      same = same && std::abs(after.boundary_areas.at(id) / area - 1) < 1e-12;
+    log.check(same, "refinement keeps the volume and the boundary areas");
+  }
 } // namespace
 
 int
@@ -156,6 +196,8 @@ main(int argc, char **argv)
   b.grading_ratio           = 1.3;
   b.refined_zone_length     = 0.01;
   check_geometry(log, "B", b);
+
+  check_notch_refinement(log, a);
 
   // C: no notch at all.
   Geometry::GeometryParameters c = a;

@@ -129,6 +129,7 @@ namespace meshfrac
 
     parallel::distributed::Triangulation<3> triangulation(comm);
     Geometry::read_background_mesh(msh_file, triangulation);
+    Geometry::refine_near_notch(parameters.geometry, triangulation);
     const Geometry::MeshMeasures measures =
       Geometry::measure_mesh(triangulation);
     Postprocess::write_background_mesh(triangulation, directory.string());

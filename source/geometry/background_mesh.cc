@@ -3,6 +3,7 @@
 #include <deal.II/fe/fe_q.h>
 #include <deal.II/fe/fe_values.h>
 #include <deal.II/fe/mapping_q.h>
+#include <cmath>
 #include <deal.II/grid/grid_in.h>
 #include <meshfrac/geometry/background_mesh.h>
 #include <meshfrac/geometry/boundary_ids.h>
@@ -24,6 +25,35 @@ namespace meshfrac
         if (!cell->reference_cell().is_hyper_cube())
           throw std::runtime_error("the mesh '" + msh_file +
                                    "' has a cell that is not a hexahedron");
+    }
+
+
+
+    void
+    refine_near_notch(
+      const GeometryParameters                        &geometry,
+      dealii::parallel::distributed::Triangulation<3> &triangulation)
+    {
+      if (!geometry.has_notch())
+        return;
+      const double margin = geometry.notch_refinement_margin;
+      for (unsigned int level = 0; level < geometry.notch_refinement_levels;
+           ++level)
+        {
+          for (const auto &cell : triangulation.active_cell_iterators())
+            if (cell->is_locally_owned())
+              {
+                const dealii::Point<3> c = cell->center();
+                const double           r = std::hypot(c[1], c[2]);
+                // Arc length from the notch's mid-plane z = 0 (at angle 0).
+                const double arc = r * std::abs(std::atan2(c[2], c[1]));
+                if (c[0] > geometry.notch_start() - margin &&
+                    c[0] < geometry.notch_end() + margin &&
+                    arc < 0.5 * geometry.notch_width + margin)
+                  cell->set_refine_flag();
+              }
+          triangulation.execute_coarsening_and_refinement();
+        }
     }
 
 

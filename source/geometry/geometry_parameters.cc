@@ -112,6 +112,24 @@ namespace meshfrac
             "Axial length [m] on each side of the notch (or of the tube "
             "centre without a notch) that keeps Cell size before "
             "the grading starts.");
+          prm.declare_entry(
+            "Notch refinement levels",
+            "0",
+            Integer(0),
+            "How many times the background cells near the notch are "
+            "halved in every direction (deal.II refinement of the gmsh "
+            "mesh, hanging vertices carry particles like the others): the "
+            "cells whose centre lies within Notch refinement margin of the "
+            "slot (axially beyond its ends, circumferentially beside its "
+            "flanks, through the whole wall). This resolves the ligament "
+            "below the notch with smaller particle supports there; the "
+            "stable time step shrinks with the smallest cell. Needs a "
+            "notch.");
+          prm.declare_entry(
+            "Notch refinement margin",
+            "2e-3",
+            Double(0),
+            "Reach [m] of Notch refinement levels beyond the slot.");
         }
         prm.leave_subsection();
       }
@@ -140,6 +158,10 @@ namespace meshfrac
           far_field_cell_size     = prm.get_double("Far-field cell size");
           grading_ratio           = prm.get_double("Grading ratio");
           refined_zone_length     = prm.get_double("Refined zone length");
+          notch_refinement_levels =
+            prm.get_integer("Notch refinement levels");
+          notch_refinement_margin =
+            prm.get_double("Notch refinement margin");
         }
         prm.leave_subsection();
       }
@@ -171,6 +193,10 @@ namespace meshfrac
       require_input(notch_length >= 0,
                     show("Notch length", notch_length) +
                       " must not be negative");
+      require_input(notch_refinement_levels == 0 || has_notch(),
+                    show("Mesh/Notch refinement levels",
+                         notch_refinement_levels) +
+                      " needs a notch (Geometry/Notch length > 0)");
       if (!has_notch())
         return;
       require_input(notch_length < tube_length,

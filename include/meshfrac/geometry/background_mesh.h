@@ -3,6 +3,7 @@
 
 #include <deal.II/base/types.h>
 #include <deal.II/distributed/tria.h>
+#include <meshfrac/geometry/geometry_parameters.h>
 #include <map>
 #include <string>
 
@@ -18,6 +19,20 @@ namespace meshfrac
     void
     read_background_mesh(
       const std::string                               &msh_file,
+      dealii::parallel::distributed::Triangulation<3> &triangulation);
+
+    /**
+     * Refine the cells of @p triangulation near the notch of @p geometry
+     * Mesh/Notch refinement levels times: each time the active cells whose
+     * centre lies within Mesh/Notch refinement margin of the slot (axially
+     * beyond its ends, by arc length beside its flanks, at any radius) are
+     * halved in every direction. The new vertices lie on the straight edges
+     * and planar faces of the coarse cells, so the slot's flanks and chord
+     * bottom stay where they are. Nothing happens without a notch.
+     */
+    void
+    refine_near_notch(
+      const GeometryParameters                        &geometry,
       dealii::parallel::distributed::Triangulation<3> &triangulation);
 
     /**

@@ -29,6 +29,11 @@ namespace meshfrac
       double       far_field_cell_size     = 4e-3;
       double       grading_ratio           = 1.15;
       double       refined_zone_length     = 0.03;
+      /// Times the background cells near the notch are halved (deal.II
+      /// refinement after reading the gmsh mesh).
+      unsigned int notch_refinement_levels = 0;
+      /// Reach of that refinement beyond the slot [m].
+      double notch_refinement_margin = 2e-3;
 
       /// Declare subsection Geometry (with subsection Mesh) in @p prm.
       static void
