@@ -83,7 +83,8 @@ namespace meshfrac
        * configuration) into the body as if their points had failed, one
        * after the other, with the same shielding, strips and deactivated
        * points on the facets as grown cracks (a prescribed crack; no point
-       * is the failed one). Returns the number of facets inserted.
+       * is the failed one, so owned_facets() and the crack output leave
+       * these facets out). Returns the number of facets inserted.
        * Collective.
        */
       unsigned int
@@ -150,7 +151,9 @@ namespace meshfrac
        * shielded(): its triangles, and the strip that joins it to the facet
        * it extends, or, for the first facet of a crack, to an initial
        * obstacle (notch, pre-existing crack) within its diameter of its
-       * centre (junction_triangles()); deactivate local point
+       * centre (junction_triangles(); a facet within half its radius of a
+       * planar obstacle's plane is first moved into that plane); deactivate
+       * local point
        * @p failed_point (if valid) and the points on the facet. Appends the
        * box of the new triangles to @p regions.
        */
