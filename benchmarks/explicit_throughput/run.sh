@@ -38,6 +38,8 @@ rm -rf "$work"
 mkdir -p "$work"
 cd "$work"
 load=$(cut -d' ' -f1-3 /proc/loadavg)
+# The version of the runs (taken before them: the tree may change meanwhile).
+meshfrac_version=$(git -C "$here" describe --always --dirty 2>/dev/null || echo unknown)
 
 # The tube of tube_125k.prm; the LAMMPS lattice has meshfrac's layout:
 # 3 particle layers through the wall (2 cells), n_theta around as the mesher
@@ -88,7 +90,7 @@ for round in $(seq "$rounds"); do
   done
 done
 
-versions="meshfrac $(git -C "$here" describe --always --dirty 2>/dev/null || echo unknown),"
+versions="meshfrac $meshfrac_version,"
 versions="$versions LAMMPS $(grep -h -m1 '^LAMMPS (' lammps/lammps_np*_r1.lammps | head -1 | sed 's/.*LAMMPS (\(.*\))/\1/')"
 "$python" "$here/report.py" runs.txt --output "$results" --load "$load" \
   --load-end "$(cut -d' ' -f1-3 /proc/loadavg)" --versions "$versions" --work "$work"
