@@ -55,8 +55,9 @@ deal_ii_setup_target(meshfrac_library)
 # The kernels of the explicit step (gather, scatter, material update) run
 # 10^4 - 10^5 times per study: -O3 (vectorisation) on top of deal.II's -O2,
 # and -fno-semantic-interposition so that the per-point helpers of these
-# files are inlined instead of called through the PLT of the shared library
-# (benchmarks/explicit_throughput measures the gain).
+# files may be inlined instead of called through the PLT of the shared
+# library (benchmarks/explicit_throughput measures the step; the gain of
+# this flag alone was within the noise of the shared machine).
 set_source_files_properties(
   ${CMAKE_SOURCE_DIR}/source/solvers/efg_explicit_system.cc
   ${CMAKE_SOURCE_DIR}/source/material/hypoelastic_model.cc
