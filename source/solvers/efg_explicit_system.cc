@@ -117,7 +117,8 @@ namespace meshfrac
                   }
         }
       pressure_p.resize(pressure_x.size());
-      F_pressure.resize(pressure_x.size());
+      if (pressure_table == &faces)
+        F_pressure.resize(pressure_x.size());
 
       partitioner = std::make_shared<Utilities::MPI::Partitioner>(
         particle_set.locally_owned_dofs(),
@@ -473,19 +474,15 @@ namespace meshfrac
       // Follower pressure on the inner surface (Nanson):
       // t dA = -p J F^-T N dA0, once per point, then N_I t dA per entry.
       // At the particles F_{n+1} is already known (F_old after the swap).
-      external_force = 0;
-      if (pressure_table == &faces)
-        {
-          for (unsigned int k = 0; k < pressure_point.size(); ++k)
-            if (k == 0 || pressure_group[k] != pressure_group[k - 1])
-              gather_group(faces,
-                           pressure_group[k],
-                           u_ghosted,
-                           F_pressure.data() + k);
-        }
-      else
+      external_force      = 0;
+      const bool at_faces = pressure_table == &faces;
+      if (at_faces)
         for (unsigned int k = 0; k < pressure_point.size(); ++k)
-          F_pressure[k] = F_old[pressure_point[k]];
+          if (k == 0 || pressure_group[k] != pressure_group[k - 1])
+            gather_group(faces,
+                         pressure_group[k],
+                         u_ghosted,
+                         F_pressure.data() + k);
       pressure->pressures(make_array_view(std::as_const(pressure_x)),
                           time,
                           make_array_view(pressure_p));
@@ -498,8 +495,9 @@ namespace meshfrac
           for (k1 = k0; k1 < pressure_point.size() && pressure_group[k1] == g;
                ++k1)
             {
-              const Tensor<2, 3> &F = F_pressure[k1];
-              const Tensor<1, 3>  t =
+              const Tensor<2, 3> &F =
+                at_faces ? F_pressure[k1] : F_old[pressure_point[k1]];
+              const Tensor<1, 3> t =
                 -pressure_p[k1] * determinant(F) * pressure_weight[k1] *
                 (transpose(invert(F)) * pressure_normal[k1]);
               const unsigned int q = pressure_point[k1];

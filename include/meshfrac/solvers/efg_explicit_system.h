@@ -448,7 +448,8 @@ namespace meshfrac
       std::vector<double>                       plastic_increment;
       double                                    plastic_work_local = 0;
 
-      /// Per pressure point: F and the pressure of the current step.
+      /// Per pressure point: F (face points only; the particles' is in
+      /// F_old) and the pressure of the current step.
       std::vector<dealii::Tensor<2, 3>> F_pressure;
       std::vector<double>               pressure_p;
       /// Reusable gather/scatter buffer (3 per particle of a group).
