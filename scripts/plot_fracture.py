@@ -50,10 +50,19 @@ def read_vtu(filename):
     return points.reshape(-1, 3), fields
 
 
+def records(directory, name):
+    """The DataSet records (time steps) of NAME.pvd."""
+    pvd = ET.parse(os.path.join(directory, name + ".pvd")).getroot()
+    return pvd.findall("Collection/DataSet")
+
+
 def last_step(directory, name):
     """Time and the merged pieces of the last record of NAME.pvd."""
-    pvd = ET.parse(os.path.join(directory, name + ".pvd")).getroot()
-    record = pvd.findall("Collection/DataSet")[-1]
+    return read_record(directory, records(directory, name)[-1])
+
+
+def read_record(directory, record):
+    """Time and the merged pieces of one record of a .pvd file."""
     pvtu = os.path.join(directory, record.get("file"))
     pieces = [p.get("Source")
               for p in ET.parse(pvtu).getroot().iter("Piece")]

@@ -57,22 +57,6 @@ namespace
     return input.str();
   }
 
-  /// A number entry of result/summary.json.
-  double
-  summary_entry(const std::string &key)
-  {
-    std::ifstream     in("result/summary.json");
-    std::stringstream text;
-    text << in.rdbuf();
-    std::smatch       match;
-    const std::string body = text.str();
-    if (!std::regex_search(body,
-                           match,
-                           std::regex("\"" + key + "\": ([-+0-9.eE]+)")))
-      return std::nan("");
-    return std::stod(match[1]);
-  }
-
   struct Run
   {
     std::vector<double> strains;
@@ -87,16 +71,16 @@ namespace
     Run        result;
     for (unsigned int k = 1; k < columns.size(); ++k)
       result.strains.push_back(columns[k].back());
-    result.iterations = summary_entry("solver_iterations");
+    result.iterations = meshfrac_test::summary_entry("solver_iterations");
     log << "gauges.csv rows " << columns[0].size() << ", particles "
-        << summary_entry("n_particles") << '\n';
+        << meshfrac_test::summary_entry("n_particles") << '\n';
     log.check(columns.size() == 5 && columns[0].size() == 1,
               "gauges.csv: time and four gauges, one row");
-    log.check(summary_entry("relative_residual") <= 1e-10,
+    log.check(meshfrac_test::summary_entry("relative_residual") <= 1e-10,
               "relative residual within EFG/Solver tolerance");
-    log.check(summary_entry("n_free_rigid_modes") == 6,
+    log.check(meshfrac_test::summary_entry("n_free_rigid_modes") == 6,
               "all six rigid-body modes free and removed");
-    log.check(summary_entry("n_unseen_particles") == 0,
+    log.check(meshfrac_test::summary_entry("n_unseen_particles") == 0,
               "every particle seen by a quadrature point");
     return result;
   }

@@ -2,7 +2,7 @@
 #define meshfrac_tests_explicit_test_tools_h
 
 // Helpers shared by the explicit-dynamics tests: the short tube section run
-// through Simulation, and reading its CSV output back.
+// through Simulation, and reading its CSV and JSON output back.
 
 #include <cmath>
 #include <cstdlib>
@@ -11,6 +11,7 @@
 #include <fstream>
 #include <meshfrac/core/parameters.h>
 #include <meshfrac/core/simulation.h>
+#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -39,6 +40,22 @@ namespace meshfrac_test
           }
       }
     return columns;
+  }
+
+  /// A number entry of result/summary.json (NaN if it is missing).
+  inline double
+  summary_entry(const std::string &key)
+  {
+    std::ifstream     in("result/summary.json");
+    std::stringstream text;
+    text << in.rdbuf();
+    std::smatch       match;
+    const std::string body = text.str();
+    if (!std::regex_search(body,
+                           match,
+                           std::regex("\"" + key + "\": ([-+0-9.eE]+)")))
+      return std::nan("");
+    return std::stod(match[1]);
   }
 
   /**

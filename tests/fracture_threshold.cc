@@ -18,6 +18,19 @@
 // p a / R, so its membrane hoop stress is p a / h as well, and the
 // criterion is evaluated at every through-thickness point (the bending
 // stresses of the axially fixed, radially free section stay below 1%).
+//
+// Criterion = stress or plastic strain fails a point at whichever critical
+// value it reaches first:
+//
+// - elastic (no plastic strain): bonds break at 1.1 x the critical stress
+//   as with the stress criterion;
+// - Zhou viscoplastic at p = 20 MPa ramped the same way (hoop stress
+//   444 MPa, beyond yield) with a critical stress out of reach (100 x
+//   yield): with the critical plastic strain at 1 / 0.9 of the largest
+//   plastic strain of the section's points (summary.json's
+//   peak_equivalent_plastic_strain at the end; the plastic strain of a
+//   point never decreases, so that is its largest over time) no bond
+//   breaks, at 1 / 1.1 of it bonds break.
 
 #include "explicit_test_tools.h"
 #include "tests.h"
@@ -39,19 +52,30 @@ main(int argc, char **argv)
   const double period  = 2 * M_PI * R / std::sqrt(E / rho);
   const double sigma_m = p * a / h;
 
-  const auto broken_bonds = [&](const double       load_fraction,
+  // The broken bonds (or eroded elements) at the end of the run of the
+  // section at @p pressure with @p material, @p fracture the parameter
+  // text of subsection Fracture, with Solver/Method = @p method.
+  const auto broken_bonds = [&](const double       pressure,
+                                const std::string &material,
+                                const std::string &fracture,
                                 const std::string &method) {
-    std::ostringstream fracture;
-    fracture << std::setprecision(17) << "subsection Fracture\n"
-             << "  set Critical stress factor = "
-             << sigma_m / load_fraction / yield << "\nend\n"
-             << "subsection Solver\n  set Method = " << method << "\nend\n";
     meshfrac_test::run_meshfrac(
       meshfrac_test::tube_section_input(
-        p, "elastic", 4.5 * period, "fixed ends", 4 * period) +
-      fracture.str());
+        pressure, material, 4.5 * period, "fixed ends", 4 * period) +
+      "subsection Fracture\n" + fracture + "end\n" +
+      "subsection Solver\n  set Method = " + method + "\nend\n");
     const auto statistics = meshfrac_test::read_csv("result/statistics.csv");
     return statistics[7].back();
+  };
+  const auto entry = [](const std::string &name, const double value) {
+    std::ostringstream text;
+    text << std::setprecision(17) << "  set " << name << " = " << value
+         << '\n';
+    return text.str();
+  };
+  // The critical stress at sigma_m / load_fraction.
+  const auto stress_threshold = [&](const double load_fraction) {
+    return entry("Critical stress factor", sigma_m / load_fraction / yield);
   };
 
   log << "mean hoop stress p a / h [MPa]: " << sigma_m / 1e6 << '\n';
@@ -59,12 +83,47 @@ main(int argc, char **argv)
     {
       const std::string what =
         method == "EFG" ? "broken bonds" : "eroded elements";
-      const double below = broken_bonds(0.9, method);
+      const double below =
+        broken_bonds(p, "elastic", stress_threshold(0.9), method);
       log << method << ": " << what
           << " at 0.9 x the critical stress: " << below << '\n';
       log.check(below == 0, "nothing breaks below the threshold");
-      const double above = broken_bonds(1.1, method);
+      const double above =
+        broken_bonds(p, "elastic", stress_threshold(1.1), method);
       log.check(above > 0, what + " at 1.1 x the critical stress");
     }
+
+  const std::string either = "  set Criterion = stress or plastic strain\n";
+  const double elastic_above =
+    broken_bonds(p, "elastic", either + stress_threshold(1.1), "EFG");
+  log << "stress or plastic strain, elastic, at 1.1 x the critical stress: "
+      << (elastic_above > 0 ? "bonds break" : "nothing breaks") << '\n';
+  log.check(elastic_above > 0, "the stress part of the criterion is live");
+
+  // The Zhou section at p_plastic with the stress out of reach and the
+  // critical plastic strain @p critical_strain (1: out of reach too).
+  const double p_plastic      = 20e6;
+  const auto   plastic_bonds = [&](const double critical_strain) {
+    return broken_bonds(p_plastic,
+                        "Zhou viscoplastic",
+                        either + entry("Critical stress factor", 100) +
+                          entry("Critical plastic strain", critical_strain),
+                        "EFG");
+  };
+  const double none = plastic_bonds(1);
+  const double peak =
+    meshfrac_test::summary_entry("peak_equivalent_plastic_strain");
+  log << "Zhou at " << p_plastic / 1e6
+      << " MPa: hoop stress p a / h [MPa]: " << p_plastic * a / h / 1e6
+      << ", largest plastic strain: " << std::setprecision(6) << peak
+      << std::setprecision(4) << '\n';
+  log.check(none == 0 && peak > 1e-3 && peak < 1,
+            "the section yields, nothing breaks with an unreachable "
+            "critical plastic strain");
+  const double strain_below = plastic_bonds(peak / 0.9);
+  log << "broken bonds with the critical plastic strain at 1 / 0.9 of it: "
+      << strain_below << '\n';
+  log.check(strain_below == 0, "nothing breaks below the plastic threshold");
+  log.check(plastic_bonds(peak / 1.1) > 0, "bonds break at 1 / 1.1 of it");
   return log.status();
 }

@@ -60,10 +60,7 @@ namespace meshfrac
                                  EFG::Visibility<3>         &visibility)
       : parameters(parameters)
       , sigma_c(parameters.critical_stress_factor * yield_stress)
-      , by_stress(parameters.criterion == "max principal stress")
       , at_quadrature_points(parameters.criterion_stress == "quadrature point")
-      , nominal_critical_value(by_stress ? sigma_c :
-                                           parameters.critical_plastic_strain)
       , system(system)
       , visibility(visibility)
       , n_initial_obstacles(visibility.n_obstacles())
@@ -88,13 +85,18 @@ namespace meshfrac
 
 
     double
-    FractureModel::critical_value(const unsigned int q) const
+    FractureModel::criterion_ratio(const unsigned int q,
+                                   const double       principal_stress) const
     {
+      double ratio = parameters.uses_stress() ? principal_stress / sigma_c : 0;
+      if (parameters.uses_plastic_strain())
+        ratio = std::max(ratio,
+                         system.equivalent_plastic_strain(q) /
+                           parameters.critical_plastic_strain);
       return parameters.critical_value_scatter == 0 ?
-               nominal_critical_value :
-               nominal_critical_value *
-                 (1 + parameters.critical_value_scatter *
-                        position_hash(system.reference_point(q)));
+               ratio :
+               ratio / (1 + parameters.critical_value_scatter *
+                              position_hash(system.reference_point(q)));
     }
 
 
@@ -167,48 +169,52 @@ namespace meshfrac
       const unsigned int rank = Utilities::MPI::this_mpi_process(comm);
 
       // This rank's candidates: points where the criterion is met. The
-      // crack plane, and by default the criterion (physics.md: the stress
-      // at the particles), use the smoothed stress: at the quadrature
-      // points around a crack tip the raw stress has its maximum off the
-      // crack's plane and principal directions tilted by the tip field (by
-      // up to 60 degrees). With Criterion stress = quadrature point the
-      // criterion reads the raw stress. The smoothed stress is (nearly: the
-      // MLS functions are almost non-negative) a convex combination of the
-      // raw stresses, so its max principal value cannot reach the critical
-      // value while every raw one stays below smoothing_margin times it;
-      // the raw one cannot while the bound below stays below it: skip the
-      // projection then. This check runs every step, so it uses the cheap
-      // upper bound
+      // crack plane, and by default the stress criterion (physics.md: the
+      // stress at the particles), use the smoothed stress: at the
+      // quadrature points around a crack tip the raw stress has its maximum
+      // off the crack's plane and principal directions tilted by the tip
+      // field (by up to 60 degrees). With Criterion stress = quadrature
+      // point the criterion reads the raw stress. The smoothed stress is
+      // (nearly: the MLS functions are almost non-negative) a convex
+      // combination of the raw stresses, so its max principal value cannot
+      // reach the critical value while every raw one stays below
+      // smoothing_margin times it; the raw one cannot while the bound below
+      // stays below it; nor can the plastic strain while it stays below its
+      // critical value: skip the projection then. This check runs every
+      // step, so it uses the cheap upper bound
       // sigma_1 <= tr(sigma) / 3 + sqrt(2/3) |dev(sigma)| instead of an
       // eigenvalue solve per point.
-      if (by_stress)
-        {
-          double largest = 0;
-          for (unsigned int q = 0; q < system.n_local_points(); ++q)
-            if (system.is_active(q))
+      double largest = 0;
+      for (unsigned int q = 0; q < system.n_local_points(); ++q)
+        if (system.is_active(q))
+          {
+            double bound = 0;
+            if (parameters.uses_stress())
               {
                 const SymmetricTensor<2, 3> sigma = system.cauchy_stress(q);
-                const double                bound =
-                  trace(sigma) / 3 +
-                  std::sqrt(2. / 3.) * deviator(sigma).norm();
-                largest = std::max(largest, bound / critical_value(q));
+                bound = trace(sigma) / 3 +
+                        std::sqrt(2. / 3.) * deviator(sigma).norm();
               }
-          if (Utilities::MPI::max(largest, comm) <
-              (at_quadrature_points ? 1. : smoothing_margin))
-            return 0;
-        }
+            largest = std::max(largest, criterion_ratio(q, bound));
+          }
+      const bool smoothed_criterion =
+        parameters.uses_stress() && !at_quadrature_points;
+      if (Utilities::MPI::max(largest, comm) <
+          (smoothed_criterion ? smoothing_margin : 1.))
+        return 0;
       const std::vector<SymmetricTensor<2, 3>> stress =
         system.smoothed_stresses();
       std::vector<std::pair<unsigned int, double>> local_candidates;
       for (unsigned int q = 0; q < system.n_local_points(); ++q)
         if (system.is_active(q))
           {
-            const double value =
-              !by_stress           ? system.equivalent_plastic_strain(q) :
-              at_quadrature_points ? eigenvalues(system.cauchy_stress(q))[0] :
-                                     eigenvalues(stress[q])[0];
-            if (value >= critical_value(q))
-              local_candidates.emplace_back(q, value / critical_value(q));
+            const double principal_stress =
+              !parameters.uses_stress() ? 0 :
+              at_quadrature_points      ? eigenvalues(system.cauchy_stress(q))[0] :
+                                          eigenvalues(stress[q])[0];
+            const double ratio = criterion_ratio(q, principal_stress);
+            if (ratio >= 1)
+              local_candidates.emplace_back(q, ratio);
           }
 
       std::vector<double> records;

@@ -20,10 +20,14 @@ namespace meshfrac
         prm.declare_entry(
           "Criterion",
           "max principal stress",
-          Selection("max principal stress|equivalent plastic strain"),
+          Selection("max principal stress|equivalent plastic strain|"
+                    "stress or plastic strain"),
           "Where a point fails: the max principal Cauchy stress reaches "
-          "Critical stress factor x Material/Yield stress (paper), or the "
-          "equivalent plastic strain reaches Critical plastic strain.");
+          "Critical stress factor x Material/Yield stress (paper), the "
+          "equivalent plastic strain reaches Critical plastic strain, or "
+          "either of the two (stress or plastic strain: the plastic strain "
+          "catches points that thermal softening has left without the "
+          "strength to reach the critical stress).");
         prm.declare_entry(
           "Criterion stress",
           "smoothed",
@@ -46,7 +50,8 @@ namespace meshfrac
                           "1.0",
                           Double(),
                           "The critical equivalent plastic strain of "
-                          "Criterion = equivalent plastic strain.");
+                          "Criterion = equivalent plastic strain and "
+                          "stress or plastic strain.");
         prm.declare_entry(
           "Critical value scatter",
           "0",

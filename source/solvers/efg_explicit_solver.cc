@@ -271,14 +271,16 @@ namespace meshfrac
           fracture->attach(solution.shape_table());
           const auto n_bonds = fracture->bonds().n_bonds();
           if (root)
-            out << "meshfrac: fracture: " << n_bonds << " bonds, critical "
-                << (parameters.fracture.criterion == "max principal stress" ?
-                      "stress " + std::to_string(fracture->critical_stress()) +
-                        " Pa" :
-                      "plastic strain " +
-                        std::to_string(
-                          parameters.fracture.critical_plastic_strain))
-                << '\n';
+            {
+              out << "meshfrac: fracture: " << n_bonds << " bonds";
+              if (parameters.fracture.uses_stress())
+                out << ", critical stress " << fracture->critical_stress()
+                    << " Pa";
+              if (parameters.fracture.uses_plastic_strain())
+                out << ", critical plastic strain "
+                    << parameters.fracture.critical_plastic_strain;
+              out << '\n';
+            }
           summary.set("n_bonds", static_cast<std::int64_t>(n_bonds));
         }
       Postprocess::CrackOutput crack_output(directory, comm);

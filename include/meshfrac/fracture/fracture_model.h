@@ -177,18 +177,20 @@ namespace meshfrac
       void
       deactivate_points_on(const CrackFacet &facet);
 
-      /// The critical value of local point @p q: scattered if asked.
+      /**
+       * How far local point @p q is along the criterion: its value over the
+       * critical value (scattered if asked; failure at 1), the larger of
+       * the two for Criterion = stress or plastic strain. The stress part
+       * reads @p principal_stress, the max principal stress (or a bound on
+       * it) that the criterion reads at the point.
+       */
       double
-      critical_value(unsigned int q) const;
+      criterion_ratio(unsigned int q, double principal_stress) const;
 
       const FractureParameters parameters;
       const double             sigma_c;
-      /// Criterion = max principal stress (else equivalent plastic strain).
-      const bool by_stress;
       /// Criterion stress = quadrature point (else smoothed).
-      const bool at_quadrature_points;
-      /// The critical value of the criterion before any scatter.
-      const double                      nominal_critical_value;
+      const bool                        at_quadrature_points;
       Solvers::EFGExplicitSystem       &system;
       EFG::Visibility<3>               &visibility;
       /// The obstacles before any facet (notch, pre-existing cracks).

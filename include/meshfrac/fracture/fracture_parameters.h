@@ -16,7 +16,8 @@ namespace meshfrac
     struct FractureParameters
     {
       bool enable = true;
-      /// "max principal stress" (default) or "equivalent plastic strain".
+      /// "max principal stress" (default), "equivalent plastic strain" or
+      /// "stress or plastic strain" (whichever is met first).
       std::string criterion               = "max principal stress";
       /// "smoothed" (default) or "quadrature point": the stress of the
       /// max principal stress criterion.
@@ -37,6 +38,20 @@ namespace meshfrac
       /// Pieces lighter than this fraction of the total mass are no
       /// fragments.
       double fragment_mass_fraction = 1e-3;
+
+      /// Does the criterion read the max principal stress?
+      bool
+      uses_stress() const
+      {
+        return criterion != "equivalent plastic strain";
+      }
+
+      /// Does the criterion read the equivalent plastic strain?
+      bool
+      uses_plastic_strain() const
+      {
+        return criterion != "max principal stress";
+      }
 
       /// Declare subsection Fracture in @p prm.
       static void
