@@ -103,36 +103,48 @@ namespace meshfrac
     FractureModel::shielded(Point<3> &x, unsigned int &host) const
     {
       // Within the shielding distance of a facet a failure counts only as an
-      // extension of that crack: close to the facet's plane, and then its
-      // facet is put into that plane (the nearest such facet's), so that the
-      // crack stays one connected surface and does not drift by a point
-      // spacing per step.
+      // extension of the crack of the nearest facet (the host): close to the
+      // planes of that crack's facets within reach, and then its facet is
+      // put into the host's plane, so that the crack stays one connected
+      // surface and does not drift by a point spacing per step. The facets
+      // of that crack are those whose centres lie within their radius of
+      // the host's plane. Other cracks do not shield: two parallel cracks
+      // offset by less than the reach would otherwise shield each other's
+      // planes, and neither could grow.
       const double   reach = parameters.shielding_factor * max_facet_radius;
       BoundingBox<3> box(std::make_pair(x, x));
       box.extend(reach);
-      double nearest = std::numeric_limits<double>::max();
-      host           = numbers::invalid_unsigned_int;
+      std::vector<unsigned int> within_reach;
+      double                    nearest = std::numeric_limits<double>::max();
+      host                              = numbers::invalid_unsigned_int;
       for (auto it = facet_tree.qbegin(bgi::intersects(box));
            it != facet_tree.qend();
            ++it)
         {
-          const CrackFacet  &facet = all_facets[it->second];
-          const Tensor<1, 3> d     = x - facet.centre;
-          if (d.norm() >= parameters.shielding_factor * facet.radius)
+          const double distance = x.distance(all_facets[it->second].centre);
+          if (distance >=
+              parameters.shielding_factor * all_facets[it->second].radius)
             continue;
-          if (std::abs(d * facet.normal) > band_factor * facet.radius)
-            return true;
-          if (d.norm() < nearest)
+          within_reach.push_back(it->second);
+          if (distance < nearest)
             {
-              nearest = d.norm();
+              nearest = distance;
               host    = it->second;
             }
         }
-      if (host != numbers::invalid_unsigned_int)
+      if (host == numbers::invalid_unsigned_int)
+        return false;
+      const CrackFacet &host_facet = all_facets[host];
+      for (const unsigned int f : within_reach)
         {
-          const CrackFacet &facet = all_facets[host];
-          x -= ((x - facet.centre) * facet.normal) * facet.normal;
+          const CrackFacet &facet = all_facets[f];
+          if (std::abs((facet.centre - host_facet.centre) *
+                       host_facet.normal) <= host_facet.radius &&
+              std::abs((x - facet.centre) * facet.normal) >
+                band_factor * facet.radius)
+            return true;
         }
+      x -= ((x - host_facet.centre) * host_facet.normal) * host_facet.normal;
       return false;
     }
 

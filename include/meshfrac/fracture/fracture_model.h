@@ -38,9 +38,9 @@ namespace meshfrac
      * crack's plane (at about +-60 degrees in the LEFM tip field), so a
      * local criterion alone grows a band of parallel cracks. A point within
      * Shielding factor x r_f of a facet centre (r_f its radius) therefore
-     * fails only as an extension of that crack, within r_f / 4 of its
-     * plane, and its facet is centred in that plane (connected to the
-     * crack) at the projection of the point. The candidates of a step are taken
+     * fails only as an extension of the crack of the nearest such facet,
+     * within r_f / 4 of its plane, and its facet is centred in that plane
+     * (connected to the crack) at the projection of the point. The candidates of a step are taken
      * in the order of decreasing criterion over critical value, each shielded
      * by the facets accepted before it. Far from cracks new cracks nucleate
      * freely.
@@ -139,9 +139,14 @@ namespace meshfrac
 
     private:
       /**
-       * Is a failure at @p x shielded by an existing crack? If not, and it
-       * extends a crack, @p x is moved into that crack's plane and @p host
-       * is the index of the nearest facet of that crack (else invalid).
+       * Is a failure at @p x shielded by an existing crack? The nearest
+       * facet within reach (the host) decides which crack @p x would
+       * extend; the facets within reach whose centres lie within their
+       * radius of the host's plane are that crack's, and @p x must lie in
+       * the band of each of their planes. Facets of other (parallel,
+       * offset) cracks do not shield. If not shielded and it extends a
+       * crack, @p x is moved into the host's plane and @p host is its index
+       * (else invalid).
        */
       bool
       shielded(dealii::Point<3> &x, unsigned int &host) const;
