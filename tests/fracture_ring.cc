@@ -1,0 +1,133 @@
+// Expanding ring fragmentation (issue 7): prm/ring_fragmentation.prm, the
+// coarsest mesh of the refinement study in doc/fracture.md (a 4 mm long
+// section of the experiment's tube, 2 mm cells, 2 through the wall), elastic,
+// a uniform radial velocity v0 = 150 m/s at t = 0, free ends, fracture at
+// sigma_c = 3 x 275 MPa with a 5% scatter of the critical value, run to the
+// study's end time. Checks:
+//
+// - hoop stress history before fracture: a free thin ring given v0 breathes,
+//   v = v0 cos(w t), w = c / R, c = sqrt(E / rho), so its hoop stress is
+//   sigma(t) = rho c v0 sin(w t) (E v0 t / R at early times) and its elastic
+//   energy V sigma^2 / (2 E). The internal energy at the last statistics row
+//   before the first failure is within 3% of it: the ring starts in
+//   uniaxial hoop strain (sigma_theta = (lambda + 2 mu) eps) and the release
+//   waves from its free faces leave radial and axial ringing (measured: 1.2%
+//   below; the 1/r variation of the strain through the wall adds 0.02%).
+// - first failure time: sigma(t) reaches the critical value, which the
+//   scatter puts within (1 -+ s) sigma_c, at a point whose hoop strain is
+//   that of the mean radius R times R / r, r between the inner and outer
+//   radius. So the first failure lies between the times at which
+//   sigma(t) r_i / R = (1 - s) sigma_c and sigma(t) r_o / R = (1 + s)
+//   sigma_c (1.533 and 1.787 us), widened by 1% for the ringing (measured:
+//   1.597 us on the 2 mm and 1 mm meshes, 1.524 us on the 0.5 mm mesh).
+// - fragments: the ring breaks into several pieces, and their count at the
+//   end time lies within the band that the three meshes of the refinement
+//   study gave at 6 us, 4 .. 12 (doc/fracture.md: 12, 9 and 4 from the
+//   coarsest to the finest mesh; not converged, the band is what was
+//   measured). The count has settled: it is the same over the last 2 us of
+//   the run (measured: unchanged from 3.3 us to 10 us).
+// - energy balance after fracture: the largest energy error (kinetic +
+//   internal - external, over the peak energy) over the whole run stays
+//   below 1e-3. A deactivated point releases its elastic energy into the
+//   internal work; had that been lost, the error would be of the order of
+//   the drop of the internal energy at fracture (~8% of the peak energy).
+//
+// The printed values are the same on 1 and 2 ranks (the facets are gathered
+// and sorted by position, bond breaking and the fragment count are
+// geometric): fracture_ring.output and fracture_ring.mpirun=2.output are
+// identical.
+
+#include "explicit_test_tools.h"
+#include "tests.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+int
+main(int argc, char **argv)
+{
+  dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+  meshfrac_test::Log                       log;
+  log << std::fixed;
+
+  // The study's parameter file, writing to "result".
+  std::ifstream      file(MESHFRAC_SOURCE_DIR "/prm/ring_fragmentation.prm");
+  std::ostringstream input;
+  input << file.rdbuf() << "set Output directory = result\n";
+  meshfrac_test::run_meshfrac(input.str());
+
+  const double E = 69e9, rho = 2719, v0 = 150, scatter = 0.05;
+  const double sigma_c      = 3 * 275e6;
+  const double outer_radius = 0.5 * 0.0413, h = 0.00089, length = 0.004;
+  const double inner_radius = outer_radius - h;
+  const double R            = outer_radius - 0.5 * h;
+  const double c            = std::sqrt(E / rho);
+  const double volume       = 2 * M_PI * R * h * length;
+  // Hoop stress of the breathing ring at time t, and the time at which it
+  // reaches @p stress.
+  const auto hoop_stress = [&](const double t) {
+    return rho * c * v0 * std::sin(c * t / R);
+  };
+  const auto time_of = [&](const double stress) {
+    return R / c * std::asin(stress / (rho * c * v0));
+  };
+
+  const auto statistics = meshfrac_test::read_csv("result/statistics.csv");
+  const std::vector<double> &time = statistics[0], &internal = statistics[4],
+                            &fragments    = statistics[8],
+                            &energy_error = statistics[9],
+                            &facets       = statistics[10];
+
+  std::ifstream     summary_file("result/summary.json");
+  std::stringstream summary;
+  summary << summary_file.rdbuf();
+  const std::string key   = "\"first_failure_time\": ";
+  const auto        where = summary.str().find(key);
+  const double      first_failure =
+    where == std::string::npos ?
+           0. :
+           std::stod(summary.str().substr(where + key.size()));
+
+  unsigned int before = 0;
+  while (before + 1 < time.size() && facets[before + 1] == 0)
+    ++before;
+  const double expected_energy =
+    volume * std::pow(hoop_stress(time[before]), 2) / (2 * E);
+  log << std::setprecision(3) << "internal energy at t = " << time[before] * 1e6
+      << " us (before the first failure) / V sigma(t)^2 / (2 E): "
+      << internal[before] / expected_energy << '\n';
+  log.check(std::abs(internal[before] / expected_energy - 1) <= 0.03,
+            "hoop stress history of the breathing ring (3%)");
+
+  const double earliest =
+    0.99 * time_of((1 - scatter) * sigma_c * inner_radius / R);
+  const double latest =
+    1.01 * time_of((1 + scatter) * sigma_c * outer_radius / R);
+  log << "first failure [us]: " << first_failure * 1e6 << " (window "
+      << earliest * 1e6 << " .. " << latest * 1e6
+      << "; sigma_c R / (E v0) = " << sigma_c * R / (E * v0) * 1e6
+      << ", ring solution at R " << time_of(sigma_c) * 1e6 << ")\n";
+  log.check(first_failure >= earliest && first_failure <= latest,
+            "first failure when the ring's hoop stress reaches the scattered "
+            "critical stress");
+
+  const unsigned int count         = fragments.back();
+  unsigned int       settled_since = time.size() - 1;
+  while (settled_since > 0 && fragments[settled_since - 1] == count)
+    --settled_since;
+  log << "fragments at " << time.back() * 1e6 << " us: " << count
+      << ", the same since " << time[settled_since] * 1e6 << " us\n";
+  log.check(count >= 4 && count <= 12,
+            "fragment count within the refinement study's band 4 .. 12");
+  log.check(time.back() - time[settled_since] >= 2e-6,
+            "fragment count settled over the last 2 us");
+
+  const double largest_error =
+    *std::max_element(energy_error.begin(), energy_error.end());
+  log << std::scientific << std::setprecision(1)
+      << "largest energy error / peak energy: " << largest_error << '\n';
+  log.check(largest_error < 1e-3, "energy balance holds after fracture");
+  return log.status();
+}
