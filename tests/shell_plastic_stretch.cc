@@ -62,10 +62,9 @@ main(int argc, char **argv)
   system.set_initial_velocity([&](const Point<3> &x) {
     return Tensor<1, 3>({rate * x[0], -nu * rate * x[1], 0.});
   });
-  system.fix_displacement_component(
+  system.fix_component(
     [&](const Point<3> &x) { return x[0] < 1e-9 || x[0] > L - 1e-9; }, 0);
-  system.fix_displacement_component(
-    [](const Point<3> &x) { return x[1] < 1e-9; }, 1);
+  system.fix_component([](const Point<3> &x) { return x[1] < 1e-9; }, 1);
 
   Material::LoadingPathParameters path;
   path.strain_rate       = rate;

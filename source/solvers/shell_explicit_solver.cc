@@ -106,13 +106,16 @@ namespace meshfrac
                                  });
       if (parameters.boundary_conditions.axial_constraint == "fixed ends")
         {
+          // u_x = 0 through the thickness, as the EFG's condition on the end
+          // faces: u_x of the mid-surface and the rotation alpha about the
+          // hoop direction (which moves the fibre points axially).
           const double length = geometry.tube_length;
-          system.fix_displacement_component(
-            [length](const Point<3> &x) {
-              return std::abs(x[0]) <= 1e-9 * length ||
-                     std::abs(x[0] - length) <= 1e-9 * length;
-            },
-            0);
+          const auto   at_end = [length](const Point<3> &x) {
+            return std::abs(x[0]) <= 1e-9 * length ||
+                   std::abs(x[0] - length) <= 1e-9 * length;
+          };
+          system.fix_component(at_end, 0);
+          system.fix_component(at_end, 3);
         }
       const double critical_stress =
         parameters.fracture.critical_stress_factor * material.yield_stress;

@@ -166,10 +166,10 @@ namespace meshfrac
 
 
     void
-    ShellExplicitSystem::fix_displacement_component(
-      const Predicate   &where,
-      const unsigned int component)
+    ShellExplicitSystem::fix_component(const Predicate   &where,
+                                       const unsigned int component)
     {
+      AssertIndexRange(component, ShellElement::dofs_per_node);
       for (const CellData &data : cells)
         for (unsigned int v = 0; v < ShellElement::n_nodes; ++v)
           {

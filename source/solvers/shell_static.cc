@@ -74,10 +74,19 @@ namespace meshfrac
 
 
     void
+    ShellStaticSolver::fix_rotation(const Predicate         &where,
+                                    const DirectionFunction &axis)
+    {
+      rotation_conditions.push_back({where, axis});
+    }
+
+
+
+    void
     ShellStaticSolver::fix_rotation(const Predicate    &where,
                                     const Tensor<1, 3> &axis)
     {
-      rotation_conditions.push_back({where, axis});
+      fix_rotation(where, [axis](const Point<3> &) { return axis; });
     }
 
 
@@ -174,8 +183,10 @@ namespace meshfrac
                 }
             for (const auto &condition : rotation_conditions)
               if (condition.where(x))
-                rotation_rows.push_back(
-                  {frame.v1 * condition.axis, frame.v2 * condition.axis});
+                {
+                  const Tensor<1, 3> axis = condition.direction(x);
+                  rotation_rows.push_back({frame.v1 * axis, frame.v2 * axis});
+                }
             Shell::add_nodal_constraints(translation_rows,
                                          {first, first + 3},
                                          constraints);
@@ -467,6 +478,13 @@ namespace meshfrac
           return at_end(x, 0) || (fixed_ends && at_end(x, length));
         },
         Tensor<1, 3>({1., 0., 0.}));
+      // Fixed ends hold u_x through the thickness (as the EFG's end faces):
+      // no rotation about the hoop direction, which would move the fibre
+      // points axially.
+      if (fixed_ends)
+        solver.fix_rotation(
+          [=](const Point<3> &x) { return at_end(x, 0) || at_end(x, length); },
+          hoop_direction);
       std::vector<Point<3>> supports;
       for (const double angle : {0., 2 * M_PI / 3, -2 * M_PI / 3})
         {

@@ -58,8 +58,11 @@ namespace meshfrac
         "free",
         dealii::Patterns::Selection("free|fixed ends"),
         "free: both tube ends are traction free; fixed ends: the "
-        "axial displacement is zero at both ends (the experiment's "
-        "flanges).");
+        "axial displacement is zero on both end faces, through the "
+        "wall thickness (the Mindlin shell holds the mid-surface's "
+        "axial displacement and the rotation about the hoop "
+        "direction); radial and hoop motion stay free (the "
+        "experiment's flanges).");
       prm.leave_subsection();
     }
 

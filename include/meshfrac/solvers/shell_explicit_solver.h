@@ -17,8 +17,10 @@ namespace meshfrac
      * tube_director()) as a ShellExplicitSystem with the Material model in
      * plane stress through the thickness, the pressure of the Loading model
      * acting on the current mid-surface as p r_i / r_m (follower load; r_i
-     * / r_m of the reference), the axial displacement of the mid-surface
-     * held at both ends for Axial constraint = fixed ends (free otherwise),
+     * / r_m of the reference), for Axial constraint = fixed ends u_x = 0
+     * through the thickness at both ends (the axial displacement of the
+     * mid-surface and the rotation about the hoop direction; free
+     * otherwise),
      * integrated with CentralDifference to the end time. With
      * Fracture/Enable, after every step the cells whose max principal
      * stress reaches Critical stress factor x Material/Yield stress are

@@ -48,8 +48,8 @@ namespace meshfrac
      *  - external force: a follower pressure p(X, t) (at the reference
      *    position X of the point) per unit current mid-surface area along
      *    the current normal (oriented with the directors), 2 x 2 points;
-     *  - constraints: chosen displacement components held at zero
-     *    acceleration;
+     *  - constraints: chosen components of the nodal unknowns (translations
+     *    or rotations) held at zero acceleration;
      *  - stable time step: 2 / max_e omega_e, the largest eigenfrequency of
      *    each element's linear elastic stiffness (Young's modulus and
      *    Poisson's ratio of the section) with its share of the lumped mass
@@ -76,11 +76,17 @@ namespace meshfrac
                           const Shell::ShellModel::DirectorFunction &director,
                           const PressureFunction                    &pressure);
 
-      /// Hold displacement component @p component (0, 1, 2) at zero
-      /// acceleration at the vertices where @p where holds.
+      /**
+       * Hold component @p component of the nodal unknowns (u_x, u_y, u_z,
+       * alpha, beta: 0 ... 4) at zero acceleration at the vertices where
+       * @p where holds. alpha and beta are the rotations about the node's
+       * current axes v1 and v2 (Shell::DirectorFrame): on the tube's radial
+       * directors v1 is the hoop direction and v2 = e_x, so alpha = 0 keeps
+       * the fibre in the cross-section plane (u_x = 0 through the
+       * thickness, since beta turns the frame about e_x only).
+       */
       void
-      fix_displacement_component(const Predicate &where,
-                                 unsigned int     component);
+      fix_component(const Predicate &where, unsigned int component);
 
       /// The initial velocity of the vertices (translations; the rotations
       /// start at rest). Without it the system starts at rest.

@@ -86,6 +86,11 @@ namespace meshfrac
       fix_displacement(const Predicate            &where,
                        const dealii::Tensor<1, 3> &direction);
 
+      /// The rotation about @p axis(X) is 0 at the vertices X where @p where
+      /// holds.
+      void
+      fix_rotation(const Predicate &where, const DirectionFunction &axis);
+
       /// The rotation about @p axis is 0 at the vertices where @p where holds.
       void
       fix_rotation(const Predicate &where, const dealii::Tensor<1, 3> &axis);
@@ -152,15 +157,12 @@ namespace meshfrac
       }
 
     private:
-      struct DisplacementCondition
+      /// A condition v . d(X) = 0 on the translation or the rotation
+      /// vector v at the vertices X where @p where holds.
+      struct Condition
       {
         Predicate         where;
         DirectionFunction direction;
-      };
-      struct RotationCondition
-      {
-        Predicate            where;
-        dealii::Tensor<1, 3> axis;
       };
 
       /// The vertex at @p point; throws if none is within 1e-8 of the
@@ -186,8 +188,8 @@ namespace meshfrac
       dealii::DoFHandler<2, 3>           dof_handler;
       /// ShellElement's index of each FESystem cell dof.
       std::vector<unsigned int>                    element_index;
-      std::vector<DisplacementCondition>           displacement_conditions;
-      std::vector<RotationCondition>               rotation_conditions;
+      std::vector<Condition>                       displacement_conditions;
+      std::vector<Condition>                       rotation_conditions;
       std::vector<Shell::SurfaceLoad>              surface_loads;
       std::map<unsigned int, dealii::Tensor<1, 3>> point_loads;
       dealii::AffineConstraints<double>            constraints;
@@ -223,8 +225,10 @@ namespace meshfrac
      * solver's): the hoop displacement is zero at the three vertices of the
      * ignition end nearest to 0, 120 and 240 degrees, and the axial
      * displacement at all vertices of the ignition end (or, if
-     * @p fixed_ends, of both ends). With free ends this is statically
-     * determinate: a load without resultant (a pressure) has no reaction.
+     * @p fixed_ends, of both ends, together with the rotation about the
+     * hoop direction there: u_x = 0 through the thickness, as the EFG holds
+     * the end faces). With free ends this is statically determinate: a load
+     * without resultant (a pressure) has no reaction.
      */
     void
     add_tube_supports(ShellStaticSolver                  &solver,
