@@ -61,6 +61,9 @@ deal_ii_setup_target(meshfrac_library)
 set_source_files_properties(
   ${CMAKE_SOURCE_DIR}/source/solvers/efg_explicit_system.cc
   ${CMAKE_SOURCE_DIR}/source/material/hypoelastic_model.cc
+  ${CMAKE_SOURCE_DIR}/source/solvers/shell_explicit_system.cc
+  ${CMAKE_SOURCE_DIR}/source/shell/shell_element.cc
+  ${CMAKE_SOURCE_DIR}/source/shell/fibre_material.cc
   PROPERTIES COMPILE_OPTIONS
   "$<$<CONFIG:Release>:-O3;-fno-semantic-interposition>")
 
