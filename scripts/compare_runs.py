@@ -3,6 +3,7 @@
 shell on the same .prm).
 
 Usage: compare_runs.py DIR_A DIR_B [--labels A B] [--png FILE] [--table FILE]
+                      [--crossings]
 
 Reads DIR/gauges.csv of both runs, plots the hoop strain of every gauge they
 share against time (PNG), and writes a Markdown table: per gauge the peak
@@ -42,16 +43,23 @@ def first_peak(signal):
     return tail[falling[0]] if len(falling) else tail[-1]
 
 
-def dominant_frequency(t, signal):
-    """The frequency of the mean crossings after the first peak (nan if
-    fewer than two crossings)."""
+def mean_crossings(t, signal):
+    """The times at which the signal crosses its mean after its first rise
+    above half of the largest value (the mean over that window), linearly
+    interpolated."""
     start = int(np.argmax(signal > 0.5 * signal.max()))
     t, signal = t[start:], signal[start:]
     level = signal.mean()
     above = signal >= level
     index = np.nonzero(above[1:] != above[:-1])[0]
-    crossings = t[index] + (level - signal[index]) / (
+    return t[index] + (level - signal[index]) / (
         signal[index + 1] - signal[index]) * (t[index + 1] - t[index])
+
+
+def dominant_frequency(t, signal):
+    """The frequency of the mean crossings after the first peak (nan if
+    fewer than two crossings)."""
+    crossings = mean_crossings(t, signal)
     if len(crossings) < 2:
         return float("nan")
     half_period = (crossings[-1] - crossings[0]) / (len(crossings) - 1)
@@ -65,6 +73,9 @@ def main():
     parser.add_argument("--labels", nargs=2, default=None)
     parser.add_argument("--png", default="compare_runs.png")
     parser.add_argument("--table", default="compare_runs.md")
+    parser.add_argument("--crossings", action="store_true",
+                        help="also print the mean-crossing times [us] of "
+                        "every gauge and run (the frequency's data)")
     args = parser.parse_args()
     labels = args.labels or [os.path.basename(os.path.normpath(d))
                              for d in (args.run_a, args.run_b)]
@@ -102,6 +113,13 @@ def main():
     with open(args.table, "w") as f:
         f.write("\n".join(rows) + "\n")
     print("\n".join(rows))
+    if args.crossings:
+        for name in names:
+            for (t, gauges), label in zip(runs, labels):
+                print("%s %s mean crossings [us]: %s" % (
+                    name, label, " ".join(
+                        "%.2f" % (1e6 * c)
+                        for c in mean_crossings(t, gauges[name]))))
 
 
 if __name__ == "__main__":
