@@ -61,10 +61,6 @@ namespace meshfrac
                     parameters.fracture.criterion == "max principal stress",
                   "Solver/Method = Mindlin shell erodes elements by "
                   "Fracture/Criterion = max principal stress only");
-    require_input(solver.method != "Mindlin shell" ||
-                    parameters.loading.initial_radial_velocity == 0,
-                  "Loading/Initial radial velocity is not available with "
-                  "Solver/Method = Mindlin shell");
     require_input(solver.analysis != "static" ||
                     parameters.material.model == "elastic",
                   "Solver/Analysis = static is linear elastic: Material/Model "

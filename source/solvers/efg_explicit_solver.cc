@@ -6,6 +6,7 @@
 #include <meshfrac/efg/visibility.h>
 #include <meshfrac/fracture/crack_statistics.h>
 #include <meshfrac/fracture/fracture_model.h>
+#include <meshfrac/loading/radial_velocity.h>
 #include <meshfrac/postprocess/crack_output.h>
 #include <meshfrac/postprocess/patch_series.h>
 #include <meshfrac/solvers/central_difference.h>
@@ -237,8 +238,7 @@ namespace meshfrac
         geometry.tube_length);
       if (const double v0 = parameters.loading.initial_radial_velocity; v0 != 0)
         system.set_initial_velocity([v0](const Point<3> &x) {
-          const double r = std::hypot(x[1], x[2]);
-          return Tensor<1, 3>({0., v0 * x[1] / r, v0 * x[2] / r});
+          return Loading::radial_velocity(v0, x);
         });
       const auto   n_particles = system.particles().n_global();
       const auto   n_points    = system.n_quadrature_points();

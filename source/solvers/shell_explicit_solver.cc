@@ -3,6 +3,7 @@
 #include <deal.II/distributed/shared_tria.h>
 #include <iomanip>
 #include <meshfrac/loading/pressure_history.h>
+#include <meshfrac/loading/radial_velocity.h>
 #include <meshfrac/shell/mid_surface_locator.h>
 #include <meshfrac/shell/solution_series.h>
 #include <meshfrac/solvers/central_difference.h>
@@ -117,6 +118,10 @@ namespace meshfrac
           system.fix_component(at_end, 0);
           system.fix_component(at_end, 3);
         }
+      if (const double v0 = parameters.loading.initial_radial_velocity; v0 != 0)
+        system.set_initial_velocity([v0](const Point<3> &x) {
+          return Loading::radial_velocity(v0, x);
+        });
       const double critical_stress =
         parameters.fracture.critical_stress_factor * material.yield_stress;
       const auto n_vertices = triangulation.n_used_vertices();
