@@ -150,11 +150,16 @@ namespace meshfrac
             mass.local_element(vector_index[i] + c) =
               rho * particle_set.volume(i);
 
+      // Fixed ends: the particles whose supports reach into an end plane.
+      // The radius is shrunk by 1e-9 (as the bond network's): a support that
+      // ends on the plane has zero weight there, and round-off would decide
+      // whether its particle is held (on a lattice whose support radius is a
+      // whole number of spacings, differently at the two ends).
       if (fixed_ends)
         for (unsigned int i = 0; i < particle_set.n_locally_owned(); ++i)
           {
             const double x = particle_set.position(i)[0];
-            const double r = particle_set.support_radius(i);
+            const double r = (1 - 1e-9) * particle_set.support_radius(i);
             if (x < r || tube_length - x < r)
               constrained.push_back(i);
           }
