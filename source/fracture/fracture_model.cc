@@ -61,6 +61,8 @@ namespace meshfrac
       : parameters(parameters)
       , sigma_c(parameters.critical_stress_factor * yield_stress)
       , at_quadrature_points(parameters.criterion_stress == "quadrature point")
+      , reads_stress(parameters.uses_stress())
+      , reads_plastic_strain(parameters.uses_plastic_strain())
       , system(system)
       , visibility(visibility)
       , n_initial_obstacles(visibility.n_obstacles())
@@ -72,6 +74,11 @@ namespace meshfrac
       point_tree = pack_rtree(points);
       for (unsigned int i = 0; i < system.particles().n_locally_owned(); ++i)
         particle_masses.push_back(system.particle_mass(i));
+      if (parameters.critical_value_scatter != 0)
+        for (unsigned int q = 0; q < system.n_local_points(); ++q)
+          critical_scale.push_back(
+            1 + parameters.critical_value_scatter *
+                  position_hash(system.reference_point(q)));
     }
 
 
@@ -88,15 +95,12 @@ namespace meshfrac
     FractureModel::criterion_ratio(const unsigned int q,
                                    const double       principal_stress) const
     {
-      double ratio = parameters.uses_stress() ? principal_stress / sigma_c : 0;
-      if (parameters.uses_plastic_strain())
+      double ratio = reads_stress ? principal_stress / sigma_c : 0;
+      if (reads_plastic_strain)
         ratio = std::max(ratio,
                          system.equivalent_plastic_strain(q) /
                            parameters.critical_plastic_strain);
-      return parameters.critical_value_scatter == 0 ?
-               ratio :
-               ratio / (1 + parameters.critical_value_scatter *
-                              position_hash(system.reference_point(q)));
+      return critical_scale.empty() ? ratio : ratio / critical_scale[q];
     }
 
 
@@ -201,7 +205,7 @@ namespace meshfrac
         if (system.is_active(q))
           {
             double bound = 0;
-            if (parameters.uses_stress())
+            if (reads_stress)
               {
                 const SymmetricTensor<2, 3> sigma = system.cauchy_stress(q);
                 bound = trace(sigma) / 3 +
@@ -209,8 +213,7 @@ namespace meshfrac
               }
             largest = std::max(largest, criterion_ratio(q, bound));
           }
-      const bool smoothed_criterion =
-        parameters.uses_stress() && !at_quadrature_points;
+      const bool smoothed_criterion = reads_stress && !at_quadrature_points;
       if (Utilities::MPI::max(largest, comm) <
           (smoothed_criterion ? smoothing_margin : 1.))
         return 0;
@@ -221,9 +224,9 @@ namespace meshfrac
         if (system.is_active(q))
           {
             const double principal_stress =
-              !parameters.uses_stress() ? 0 :
-              at_quadrature_points      ? eigenvalues(system.cauchy_stress(q))[0] :
-                                          eigenvalues(stress[q])[0];
+              !reads_stress        ? 0 :
+              at_quadrature_points ? eigenvalues(system.cauchy_stress(q))[0] :
+                                     eigenvalues(stress[q])[0];
             const double ratio = criterion_ratio(q, principal_stress);
             if (ratio >= 1)
               local_candidates.emplace_back(q, ratio);

@@ -196,6 +196,12 @@ namespace meshfrac
       const double             sigma_c;
       /// Criterion stress = quadrature point (else smoothed).
       const bool                        at_quadrature_points;
+      /// The criterion reads the stress, the plastic strain (both for
+      /// Criterion = stress or plastic strain).
+      const bool reads_stress, reads_plastic_strain;
+      /// Per local point 1 + s xi, the factor of Critical value scatter on
+      /// its critical values (empty without scatter).
+      std::vector<double> critical_scale;
       Solvers::EFGExplicitSystem       &system;
       EFG::Visibility<3>               &visibility;
       /// The obstacles before any facet (notch, pre-existing cracks).
