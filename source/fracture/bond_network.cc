@@ -55,7 +55,7 @@ namespace meshfrac
 
 
 
-    std::uint64_t
+    std::vector<BondNetwork::BrokenBond>
     BondNetwork::break_blocked(const EFG::Visibility<3>          &visibility,
                                const std::vector<BoundingBox<3>> &regions)
     {
@@ -72,7 +72,7 @@ namespace meshfrac
             candidate[it->second] = true;
         }
 
-      std::uint64_t newly_broken = 0;
+      std::vector<BrokenBond> newly_broken;
       for (unsigned int i = 0; i < n_owned; ++i)
         if (candidate[i])
           for (unsigned int b = bond_start[i]; b < bond_start[i + 1]; ++b)
@@ -81,10 +81,9 @@ namespace meshfrac
                                    particles->position(partner[b])))
               {
                 broken[b] = true;
-                if (counted_here(i, b))
-                  ++newly_broken;
+                newly_broken.push_back({i, partner[b], counted_here(i, b)});
+                n_broken_local += newly_broken.back().counted;
               }
-      n_broken_local += newly_broken;
       return newly_broken;
     }
 
@@ -107,6 +106,19 @@ namespace meshfrac
     BondNetwork::n_broken_bonds() const
     {
       return Utilities::MPI::sum(n_broken_local, particles->get_communicator());
+    }
+
+
+
+    double
+    BondNetwork::crossing_moment(const unsigned int  i,
+                                 const Tensor<1, 3> &normal) const
+    {
+      double sum = 0;
+      for (unsigned int b = bond_start[i]; b < bond_start[i + 1]; ++b)
+        sum += std::abs(
+          (particles->position(partner[b]) - particles->position(i)) * normal);
+      return 0.5 * sum;
     }
 
 

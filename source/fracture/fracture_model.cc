@@ -1,12 +1,14 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <limits>
-#include <optional>
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/symmetric_tensor.h>
+#include <limits>
+#include <map>
 #include <meshfrac/fracture/fracture_model.h>
 #include <meshfrac/fracture/fragment_count.h>
+#include <numeric>
+#include <optional>
 
 namespace meshfrac
 {
@@ -74,11 +76,37 @@ namespace meshfrac
       point_tree = pack_rtree(points);
       for (unsigned int i = 0; i < system.particles().n_locally_owned(); ++i)
         particle_masses.push_back(system.particle_mass(i));
+      // The lumped masses sum to rho V (partition of unity).
+      const double density =
+        Utilities::MPI::sum(std::accumulate(particle_masses.begin(),
+                                            particle_masses.end(),
+                                            0.),
+                            system.particles().get_communicator()) /
+        system.material_volume();
+      for (const double m : particle_masses)
+        particle_volumes.push_back(m / density);
       if (parameters.critical_value_scatter != 0)
         for (unsigned int q = 0; q < system.n_local_points(); ++q)
-          critical_scale.push_back(
-            1 + parameters.critical_value_scatter *
-                  position_hash(system.reference_point(q)));
+          critical_scale.push_back(1 +
+                                   parameters.critical_value_scatter *
+                                     position_hash(system.reference_point(q)));
+      if (parameters.fracture_energy > 0)
+        {
+          cohesion.emplace(sigma_c, parameters.fracture_energy);
+          system.add_particle_forces([this](std::vector<Tensor<1, 3>> &force) {
+            cohesion->add_forces(
+              [this](const unsigned int i) { return particle_position(i); },
+              force);
+          });
+        }
+    }
+
+
+
+    Point<3>
+    FractureModel::particle_position(const unsigned int i) const
+    {
+      return system.particles().position(i) + system.particle_displacement(i);
     }
 
 
@@ -208,7 +236,7 @@ namespace meshfrac
             if (reads_stress)
               {
                 const SymmetricTensor<2, 3> sigma = system.cauchy_stress(q);
-                bound = trace(sigma) / 3 +
+                bound                             = trace(sigma) / 3 +
                         std::sqrt(2. / 3.) * deviator(sigma).norm();
               }
             largest = std::max(largest, criterion_ratio(q, bound));
@@ -282,6 +310,7 @@ namespace meshfrac
                 });
 
       std::vector<BoundingBox<3>> regions;
+      const unsigned int          n_before = all_facets.size();
       for (const auto &record : candidates)
         {
           CrackFacet facet;
@@ -296,7 +325,7 @@ namespace meshfrac
                                      numbers::invalid_unsigned_int,
                  regions);
         }
-      rebuild(regions);
+      rebuild(regions, n_before, true);
       return regions.size();
     }
 
@@ -308,7 +337,7 @@ namespace meshfrac
       std::vector<BoundingBox<3>> regions;
       for (const CrackFacet &facet : facets)
         insert(facet, numbers::invalid_unsigned_int, regions);
-      rebuild(regions);
+      rebuild(regions, all_facets.size(), false);
       return regions.size();
     }
 
@@ -362,14 +391,83 @@ namespace meshfrac
 
 
     void
-    FractureModel::rebuild(const std::vector<BoundingBox<3>> &regions)
+    FractureModel::rebuild(const std::vector<BoundingBox<3>> &regions,
+                           const unsigned int                 first_new_facet,
+                           const bool                         cohesive)
     {
       if (regions.empty())
         return;
       system.rebuild_near(regions, parameters.conditioning_ratio);
       for (EFG::ShapeTable<3> *table : attached)
         table->update(regions);
-      bond_network.break_blocked(visibility, regions);
+      const std::vector<BondNetwork::BrokenBond> broken =
+        bond_network.break_blocked(visibility, regions);
+      if (cohesion && cohesive)
+        cohesion->add(broken,
+                      cohesive_areas(broken, first_new_facet),
+                      [this](const unsigned int i) {
+                        return particle_position(i);
+                      });
+    }
+
+
+
+    std::vector<double>
+    FractureModel::cohesive_areas(
+      const std::vector<BondNetwork::BrokenBond> &broken,
+      const unsigned int                          first_new_facet) const
+    {
+      const EFG::ParticleSet<3> &particles = system.particles();
+      // V / S(n) at the owned end of each record, keyed by the ends'
+      // global indices (owned, partner).
+      using Key = std::pair<types::global_dof_index, types::global_dof_index>;
+      std::map<Key, double> end_area;
+      std::vector<double>   records;
+      std::vector<double>   areas(broken.size());
+      for (unsigned int k = 0; k < broken.size(); ++k)
+        {
+          const unsigned int i = broken[k].owned, j = broken[k].partner;
+          const Point<3>     middle =
+            particles.position(i) +
+            0.5 * (particles.position(j) - particles.position(i));
+          unsigned int nearest = first_new_facet;
+          for (unsigned int f = first_new_facet + 1; f < all_facets.size(); ++f)
+            if (middle.distance_square(all_facets[f].centre) <
+                middle.distance_square(all_facets[nearest].centre))
+              nearest = f;
+          const double moment =
+            bond_network.crossing_moment(i, all_facets[nearest].normal);
+          areas[k] = moment > 0 ? particle_volumes[i] / moment : 0;
+          const Key key{particles.global_index(i), particles.global_index(j)};
+          end_area[key] = areas[k];
+          if (j >= particles.n_locally_owned())
+            records.insert(records.end(),
+                           {double(key.first), double(key.second), areas[k]});
+        }
+      // The other ranks' ends of the bonds between ranks.
+      for (const std::vector<double> &from_rank :
+           Utilities::MPI::all_gather(particles.get_communicator(), records))
+        for (unsigned int r = 0; r < from_rank.size(); r += 3)
+          end_area[Key(from_rank[r], from_rank[r + 1])] = from_rank[r + 2];
+      for (unsigned int k = 0; k < broken.size(); ++k)
+        {
+          const auto other =
+            end_area.find(Key(particles.global_index(broken[k].partner),
+                              particles.global_index(broken[k].owned)));
+          if (other != end_area.end())
+            areas[k] = 0.5 * (areas[k] + other->second);
+        }
+      return areas;
+    }
+
+
+
+    double
+    FractureModel::dissipated_energy() const
+    {
+      return cohesion ? cohesion->dissipated_energy(
+                          system.particles().get_communicator()) :
+                        0.;
     }
 
 
@@ -390,13 +488,15 @@ namespace meshfrac
                        eigenvalues(system.cauchy_stress(q))[0]);
             peaks.smoothed_stress =
               std::max(peaks.smoothed_stress, eigenvalues(smoothed[q])[0]);
-            peaks.plastic_strain = std::max(peaks.plastic_strain,
-                                            system.equivalent_plastic_strain(q));
+            peaks.plastic_strain =
+              std::max(peaks.plastic_strain,
+                       system.equivalent_plastic_strain(q));
           }
-      const MPI_Comm comm     = system.particles().get_communicator();
-      peaks.quadrature_stress = Utilities::MPI::max(peaks.quadrature_stress, comm);
-      peaks.smoothed_stress   = Utilities::MPI::max(peaks.smoothed_stress, comm);
-      peaks.plastic_strain    = Utilities::MPI::max(peaks.plastic_strain, comm);
+      const MPI_Comm comm = system.particles().get_communicator();
+      peaks.quadrature_stress =
+        Utilities::MPI::max(peaks.quadrature_stress, comm);
+      peaks.smoothed_stress = Utilities::MPI::max(peaks.smoothed_stress, comm);
+      peaks.plastic_strain  = Utilities::MPI::max(peaks.plastic_strain, comm);
       return peaks;
     }
 
@@ -405,9 +505,12 @@ namespace meshfrac
     unsigned int
     FractureModel::n_fragments() const
     {
-      return count_fragments(bond_network,
-                             particle_masses,
-                             parameters.fragment_mass_fraction);
+      return count_fragments(
+        bond_network,
+        particle_masses,
+        parameters.fragment_mass_fraction,
+        cohesion ? cohesion->holding_pairs() :
+                   std::vector<std::pair<unsigned int, unsigned int>>());
     }
 
 

@@ -89,6 +89,15 @@ namespace meshfrac
           "particles keep their mass. Such fits have large gradients, which "
           "the stable time step does not cover.");
         prm.declare_entry(
+          "Fracture energy",
+          "0",
+          Double(),
+          "G_c [J/m^2]. 0 (the paper's model): a broken bond releases its "
+          "load at once. Positive: the bonds a crack breaks keep a cohesive "
+          "force that softens linearly with their stretch from the critical "
+          "stress to zero at the opening 2 G_c / sigma_c, so that opening "
+          "the crack area (crack_area) dissipates G_c per unit area.");
+        prm.declare_entry(
           "Fragment mass fraction",
           "1e-3",
           Double(),
@@ -121,6 +130,7 @@ namespace meshfrac
         fragment_mass_fraction = prm.get_double("Fragment mass fraction");
         conditioning_ratio     = prm.get_double("Conditioning ratio");
         shielding_factor       = prm.get_double("Shielding factor");
+        fracture_energy        = prm.get_double("Fracture energy");
       }
       prm.leave_subsection();
       require_input(critical_stress_factor > 0,
@@ -147,6 +157,10 @@ namespace meshfrac
                     describe_entry("Fracture/Conditioning ratio",
                                    conditioning_ratio) +
                       " must be in [0, 1)");
+      require_input(fracture_energy >= 0,
+                    describe_entry("Fracture/Fracture energy",
+                                   fracture_energy) +
+                      " must not be negative");
       require_input(fragment_mass_fraction >= 0 && fragment_mass_fraction < 1,
                     describe_entry("Fracture/Fragment mass fraction",
                                    fragment_mass_fraction) +

@@ -48,9 +48,11 @@ namespace meshfrac
 
 
     unsigned int
-    count_fragments(const BondNetwork         &bonds,
-                    const std::vector<double> &masses,
-                    const double               min_mass_fraction)
+    count_fragments(
+      const BondNetwork         &bonds,
+      const std::vector<double> &masses,
+      const double               min_mass_fraction,
+      const std::vector<std::pair<unsigned int, unsigned int>> &holding)
     {
       const EFG::ParticleSet<3> &particles = bonds.get_particles();
       const MPI_Comm             comm      = particles.get_communicator();
@@ -79,6 +81,8 @@ namespace meshfrac
         bonds.for_each_intact_bond(i, [&](const unsigned int j) {
           pieces.unite(i, j);
         });
+      for (const auto &[i, j] : holding)
+        pieces.unite(i, j);
       std::vector<double> smallest(n_local);
       bool                changed = true;
       while (changed)

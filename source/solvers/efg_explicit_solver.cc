@@ -331,6 +331,7 @@ namespace meshfrac
         columns.crack_upstream   = crack.upstream;
         columns.crack_downstream = crack.downstream;
         columns.crack_angle      = crack.angle_degrees;
+        columns.fracture_energy  = fracture->dissipated_energy();
         return columns;
       };
       hooks.gauge_strains = [&]() {
@@ -378,6 +379,7 @@ namespace meshfrac
           summary.set("crack_upstream", crack.upstream);
           summary.set("crack_downstream", crack.downstream);
           summary.set("crack_angle", crack.angle_degrees);
+          summary.set("fracture_energy", fracture->dissipated_energy());
           summary.set("peak_quadrature_principal_stress",
                       peaks.quadrature_stress);
           summary.set("peak_smoothed_principal_stress", peaks.smoothed_stress);

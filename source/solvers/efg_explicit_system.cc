@@ -391,9 +391,17 @@ namespace meshfrac
     Tensor<1, 3>
     EFGExplicitSystem::entry_displacement(const unsigned int e) const
     {
+      return ghosted_coefficient(entry_dof[e]);
+    }
+
+
+
+    Tensor<1, 3>
+    EFGExplicitSystem::ghosted_coefficient(const unsigned int first) const
+    {
       Tensor<1, 3> u;
       for (unsigned int c = 0; c < 3; ++c)
-        u[c] = u_ghosted.local_element(entry_dof[e] + c);
+        u[c] = u_ghosted.local_element(first + c);
       return u;
     }
 
@@ -473,6 +481,16 @@ namespace meshfrac
             internal_force.local_element(vector_index[i] + c) +=
               stabilisation_diagonal.local_element(vector_index[i] + c) *
               u_ghosted.local_element(vector_index[i] + c);
+      if (!particle_forces.empty())
+        {
+          particle_force.assign(particle_set.n_locally_owned(), Tensor<1, 3>());
+          for (const auto &forces : particle_forces)
+            forces(particle_force);
+          for (unsigned int i = 0; i < particle_force.size(); ++i)
+            for (unsigned int c = 0; c < 3; ++c)
+              internal_force.local_element(vector_index[i] + c) +=
+                particle_force[i][c];
+        }
       internal_force_timer.stop();
       F_old.swap(F_new);
 
@@ -669,6 +687,23 @@ namespace meshfrac
           u[c] += N * u_ghosted.local_element(vector_index[i] + c);
       });
       return u;
+    }
+
+
+
+    Tensor<1, 3>
+    EFGExplicitSystem::particle_displacement(const unsigned int i) const
+    {
+      return ghosted_coefficient(vector_index[i]);
+    }
+
+
+
+    void
+    EFGExplicitSystem::add_particle_forces(
+      std::function<void(std::vector<Tensor<1, 3>> &)> forces)
+    {
+      particle_forces.push_back(std::move(forces));
     }
 
 

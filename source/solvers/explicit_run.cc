@@ -37,7 +37,8 @@ namespace meshfrac
                                            "crack_area",
                                            "crack_upstream",
                                            "crack_downstream",
-                                           "crack_angle"},
+                                           "crack_angle",
+                                           "fracture_energy"},
                                         comm);
       std::vector<std::string> gauge_columns = {"time"};
       for (const auto &gauge : parameters.output.gauge_points)
@@ -80,7 +81,8 @@ namespace meshfrac
                               f.crack_area,
                               f.crack_upstream,
                               f.crack_downstream,
-                              f.crack_angle});
+                              f.crack_angle,
+                              f.fracture_energy});
           std::vector<double> row = {time};
           for (const double e : hooks.gauge_strains())
             row.push_back(e);

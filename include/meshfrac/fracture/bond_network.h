@@ -36,12 +36,22 @@ namespace meshfrac
       build(const EFG::NeighbourSearch<3> &search,
             const EFG::Visibility<3>      &visibility);
 
+      /// A bond of owned particle @p owned to local particle @p partner.
+      struct BrokenBond
+      {
+        unsigned int owned;
+        unsigned int partner;
+        /// Is it counted on this rank (stored on two ranks, counted once)?
+        bool counted;
+      };
+
       /**
        * Break the intact bonds that @p visibility now blocks, among the
        * bonds of particles within reach of @p regions (boxes of new
-       * facets). Returns the number broken on this rank (counted once).
+       * facets). Returns the bonds broken on this rank (a bond between two
+       * owned particles twice, once from each end).
        */
-      std::uint64_t
+      std::vector<BrokenBond>
       break_blocked(const EFG::Visibility<3>                  &visibility,
                     const std::vector<dealii::BoundingBox<3>> &regions);
 
@@ -56,6 +66,16 @@ namespace meshfrac
       /// Broken over initial bonds of every owned particle (0 if unbonded).
       std::vector<double>
       damage() const;
+
+      /**
+       * S_I(n): half the sum of |(X_J - X_I) . n| over all initial bonds of
+       * owned particle @p i. Particles of volume V whose bonds are those of
+       * I have S_I / V bonds crossing a unit area of a plane with normal
+       * @p normal (each bond once), so V / S_I is the crack area a bond of
+       * I cut by such a plane stands for.
+       */
+      double
+      crossing_moment(unsigned int i, const dealii::Tensor<1, 3> &normal) const;
 
       /// Call @p f(J) for the local index of every intact bond partner of
       /// owned particle @p i.

@@ -6,9 +6,11 @@
 #include <meshfrac/efg/shape_table.h>
 #include <meshfrac/efg/visibility.h>
 #include <meshfrac/fracture/bond_network.h>
+#include <meshfrac/fracture/cohesive_bonds.h>
 #include <meshfrac/fracture/crack_facet.h>
 #include <meshfrac/fracture/fracture_parameters.h>
 #include <meshfrac/solvers/efg_explicit_system.h>
+#include <optional>
 #include <vector>
 
 namespace meshfrac
@@ -40,10 +42,15 @@ namespace meshfrac
      * Shielding factor x r_f of a facet centre (r_f its radius) therefore
      * fails only as an extension of the crack of the nearest such facet,
      * within r_f / 4 of its plane, and its facet is centred in that plane
-     * (connected to the crack) at the projection of the point. The candidates of a step are taken
-     * in the order of decreasing criterion over critical value, each shielded
-     * by the facets accepted before it. Far from cracks new cracks nucleate
-     * freely.
+     * (connected to the crack) at the projection of the point. The candidates
+     * of a step are taken in the order of decreasing criterion over critical
+     * value, each shielded by the facets accepted before it. Far from cracks
+     * new cracks nucleate freely.
+     *
+     * With a Fracture energy G_c > 0 the bonds that a step's facets break
+     * keep a cohesive force (CohesiveBonds) that softens to zero with their
+     * stretch and dissipates G_c per unit of the crack area the facets
+     * stand for; with G_c = 0 (the paper) a crack releases its load at once.
      *
      * The new facets of all ranks are gathered on every rank and sorted by
      * position (the same list on any number of ranks), added to the
@@ -118,7 +125,8 @@ namespace meshfrac
         return bond_network;
       }
 
-      /// Number of fragments (count_fragments()). Collective.
+      /// Number of fragments (count_fragments(); broken bonds whose cohesive
+      /// force is not spent still join). Collective.
       unsigned int
       n_fragments() const;
 
@@ -129,6 +137,11 @@ namespace meshfrac
        */
       std::pair<std::vector<CrackFacet>, std::vector<dealii::Tensor<1, 3>>>
       owned_facets() const;
+
+      /// The energy the cohesive forces have dissipated [J] (0 without a
+      /// Fracture energy). Collective.
+      double
+      dissipated_energy() const;
 
       /// The critical stress [Pa].
       double
@@ -163,14 +176,34 @@ namespace meshfrac
        * box of the new triangles to @p regions.
        */
       void
-      insert(CrackFacet                               facet,
-             unsigned int                             failed_point,
-             std::vector<dealii::BoundingBox<3>>      &regions);
+      insert(CrackFacet                           facet,
+             unsigned int                         failed_point,
+             std::vector<dealii::BoundingBox<3>> &regions);
 
       /// Rebuild what the facets in @p regions affect: the shape tables
-      /// (system and attached) and the bonds.
+      /// (system and attached) and the bonds; with @p cohesive (and a
+      /// Fracture energy) the bonds broken now, by the facets from
+      /// @p first_new_facet on, get a cohesive force.
       void
-      rebuild(const std::vector<dealii::BoundingBox<3>> &regions);
+      rebuild(const std::vector<dealii::BoundingBox<3>> &regions,
+              unsigned int                               first_new_facet,
+              bool                                       cohesive);
+
+      /**
+       * The crack area each of the bonds @p broken (this rank's records of
+       * the bonds just broken) stands for: the mean of V / S(n) of its two
+       * ends (BondNetwork::crossing_moment(); V the particle volume), n the
+       * normal of the facet from @p first_new_facet on nearest to the
+       * bond's midpoint. A bond's two records (on one or two ranks) get the
+       * same area. Collective.
+       */
+      std::vector<double>
+      cohesive_areas(const std::vector<BondNetwork::BrokenBond> &broken,
+                     unsigned int first_new_facet) const;
+
+      /// The current position X_I + u_I of local particle @p i.
+      dealii::Point<3>
+      particle_position(unsigned int i) const;
 
       /**
        * Deactivate the active local points on @p facet: inside its disc and
@@ -195,21 +228,25 @@ namespace meshfrac
       const FractureParameters parameters;
       const double             sigma_c;
       /// Criterion stress = quadrature point (else smoothed).
-      const bool                        at_quadrature_points;
+      const bool at_quadrature_points;
       /// The criterion reads the stress, the plastic strain (both for
       /// Criterion = stress or plastic strain).
       const bool reads_stress, reads_plastic_strain;
       /// Per local point 1 + s xi, the factor of Critical value scatter on
       /// its critical values (empty without scatter).
-      std::vector<double> critical_scale;
-      Solvers::EFGExplicitSystem       &system;
-      EFG::Visibility<3>               &visibility;
+      std::vector<double>         critical_scale;
+      Solvers::EFGExplicitSystem &system;
+      EFG::Visibility<3>         &visibility;
       /// The obstacles before any facet (notch, pre-existing cracks).
       const unsigned int                n_initial_obstacles;
       std::vector<EFG::ShapeTable<3> *> attached;
       BondNetwork                       bond_network;
-      std::vector<double>               particle_masses;
-      std::vector<CrackFacet>           all_facets;
+      /// The cohesive forces of broken bonds (with a Fracture energy).
+      std::optional<CohesiveBonds> cohesion;
+      std::vector<double>          particle_masses;
+      /// Volumes of the owned particles, mass / density [m^3].
+      std::vector<double>     particle_volumes;
+      std::vector<CrackFacet> all_facets;
       /// The facet centres, for shielded().
       dealii::RTree<std::pair<dealii::Point<3>, unsigned int>> facet_tree;
       /// The local points (reference positions), for deactivate_points_on().

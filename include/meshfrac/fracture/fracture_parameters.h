@@ -18,7 +18,7 @@ namespace meshfrac
       bool enable = true;
       /// "max principal stress" (default), "equivalent plastic strain" or
       /// "stress or plastic strain" (whichever is met first).
-      std::string criterion               = "max principal stress";
+      std::string criterion = "max principal stress";
       /// "smoothed" (default) or "quadrature point": the stress of the
       /// max principal stress criterion.
       std::string criterion_stress        = "smoothed";
@@ -35,6 +35,8 @@ namespace meshfrac
       /// Points cut by cracks to below this fraction of their initial
       /// reciprocal condition number are deactivated.
       double conditioning_ratio = 0.1;
+      /// G_c of the cohesive force of broken bonds [J/m^2] (0: none).
+      double fracture_energy = 0;
       /// Pieces lighter than this fraction of the total mass are no
       /// fragments.
       double fragment_mass_fraction = 1e-3;

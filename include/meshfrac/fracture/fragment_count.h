@@ -15,12 +15,16 @@ namespace meshfrac
      * with the smallest global index of its piece: union-find over the bonds
      * of this rank, then the labels of ghost particles go to their owners
      * (minimum) and back, until no label changes on any rank. The count is
-     * independent of the partition. Collective.
+     * independent of the partition. The pairs @p holding (an owned and a
+     * local particle: broken bonds whose cohesive force still holds them
+     * together) join pieces as intact bonds do. Collective.
      */
     unsigned int
-    count_fragments(const BondNetwork         &bonds,
-                    const std::vector<double> &masses,
-                    double                     min_mass_fraction);
+    count_fragments(
+      const BondNetwork         &bonds,
+      const std::vector<double> &masses,
+      double                     min_mass_fraction,
+      const std::vector<std::pair<unsigned int, unsigned int>> &holding = {});
   } // namespace Fracture
 } // namespace meshfrac
 

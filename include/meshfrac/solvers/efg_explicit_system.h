@@ -236,6 +236,22 @@ namespace meshfrac
         return u_ghosted;
       }
 
+      /// The displacement coefficient of local particle @p i (owned or
+      /// ghost) of the last compute_forces().
+      dealii::Tensor<1, 3>
+      particle_displacement(unsigned int i) const;
+
+      /**
+       * Forces between particles (the cohesive forces of broken bonds):
+       * every compute_forces() calls @p forces after the points' internal
+       * force, with particle_displacement() at the new displacement, to add
+       * further internal forces to its argument, one per owned particle
+       * (zero on entry). The callee must outlive the time loop.
+       */
+      void
+      add_particle_forces(
+        std::function<void(std::vector<dealii::Tensor<1, 3>> &)> forces);
+
       /// The neighbour search (for shape functions at further points).
       const EFG::NeighbourSearch<3> &
       neighbour_search() const
@@ -344,6 +360,11 @@ namespace meshfrac
       dealii::Tensor<1, 3>
       entry_displacement(unsigned int e) const;
 
+      /// The ghosted displacement coefficient whose x component has local
+      /// index @p first.
+      dealii::Tensor<1, 3>
+      ghosted_coefficient(unsigned int first) const;
+
       /**
        * Gather the coefficients of group @p g of @p table from @p u into the
        * buffer and write the deformation gradients of its points to
@@ -404,6 +425,10 @@ namespace meshfrac
       DistributedVector         mass;
       /// Ghosted copy of the displacement of the last compute_forces().
       DistributedVector u_ghosted;
+      /// add_particle_forces(), and their per owned particle sum.
+      std::vector<std::function<void(std::vector<dealii::Tensor<1, 3>> &)>>
+                                        particle_forces;
+      std::vector<dealii::Tensor<1, 3>> particle_force;
       /// Owned particles whose axial coefficient is held at zero.
       std::vector<unsigned int> constrained;
       double                    min_spacing = 0;

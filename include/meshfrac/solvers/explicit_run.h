@@ -19,7 +19,8 @@ namespace meshfrac
     struct FractureColumns
     {
       double broken_bonds = 0, fragments = 1, crack_facets = 0, crack_area = 0,
-             crack_upstream = 0, crack_downstream = 0, crack_angle = 0;
+             crack_upstream = 0, crack_downstream = 0, crack_angle = 0,
+             fracture_energy = 0;
     };
 
     /// What an explicit solver plugs into run_explicit_loop().

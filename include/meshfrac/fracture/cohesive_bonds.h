@@ -1,0 +1,107 @@
+#ifndef meshfrac_fracture_cohesive_bonds_h
+#define meshfrac_fracture_cohesive_bonds_h
+
+#include <deal.II/base/mpi.h>
+#include <deal.II/base/point.h>
+#include <deal.II/base/tensor.h>
+#include <functional>
+#include <meshfrac/fracture/bond_network.h>
+#include <vector>
+
+namespace meshfrac
+{
+  namespace Fracture
+  {
+    /**
+     * Cohesive forces across cracks: a fracture energy G_c for the bond
+     * breaking of FractureModel. Each bond a crack breaks stands for a part
+     * a of the crack area (FractureModel computes it from the bond density
+     * across the crack's plane). A broken bond then pulls its two particles
+     * together with a central force a t(delta) along their current segment,
+     * delta its stretch since it broke, by the extrinsic linear softening
+     * law
+     *
+     *   t = sigma_c (1 - delta_max / delta_c) min(delta / delta_max, 1),
+     *   delta_c = 2 G_c / sigma_c,
+     *
+     * (delta_max the largest stretch so far; unloading towards the origin,
+     * no force in compression). A bond stretched to delta_c is spent: it
+     * has dissipated a G_c, so a crack opened everywhere has dissipated
+     * G_c times its area. The force is the work-conjugate of the stretch, so
+     * the integrator's internal work includes the cohesive work and the
+     * energy balance holds.
+     *
+     * Storage follows BondNetwork: a bond between two owned particles, or
+     * two ranks' particles, is stored once from each end, and each end
+     * gets its force from its own record (with the same area): the same
+     * forces on any number of ranks. The particle position is X_I + u_I,
+     * with u_I the displacement coefficient of particle I.
+     */
+    class CohesiveBonds
+    {
+    public:
+      /// The current position of local particle i (owned or ghost).
+      using Positions = std::function<dealii::Point<3>(unsigned int)>;
+
+      /// The law for critical stress @p critical_stress [Pa] and fracture
+      /// energy @p fracture_energy [J/m^2] (positive).
+      CohesiveBonds(double critical_stress, double fracture_energy);
+
+      /**
+       * Give the bonds @p bonds, broken now, their cohesive force: bond k
+       * stands for the crack area @p areas[k] [m^2]; their lengths now
+       * (from @p positions) are those of zero stretch.
+       */
+      void
+      add(const std::vector<BondNetwork::BrokenBond> &bonds,
+          const std::vector<double>                  &areas,
+          const Positions                            &positions);
+
+      /**
+       * Add the internal force of the cohesive bonds at the current
+       * @p positions to @p force (one entry per owned particle), and update
+       * their largest stretches; spent bonds are dropped. Call once per
+       * step.
+       */
+      void
+      add_forces(const Positions                   &positions,
+                 std::vector<dealii::Tensor<1, 3>> &force);
+
+      /// The energy dissipated so far on all ranks [J]. Collective.
+      double
+      dissipated_energy(MPI_Comm comm) const;
+
+      /// Number of cohesive bonds not yet spent on all ranks (counted
+      /// once). Collective.
+      std::uint64_t
+      n_bonds(MPI_Comm comm) const;
+
+      /// The (owned, partner) particles of the bonds not yet spent: their
+      /// cohesive force still holds the two together.
+      std::vector<std::pair<unsigned int, unsigned int>>
+      holding_pairs() const;
+
+      /// The opening at which the traction is zero [m].
+      double
+      critical_opening() const
+      {
+        return delta_c;
+      }
+
+    private:
+      struct Bond
+      {
+        unsigned int owned, partner;
+        bool         counted;
+        double       area, length, max_stretch;
+      };
+
+      const double      sigma_c, fracture_energy, delta_c;
+      std::vector<Bond> bonds;
+      /// The energy of the spent bonds counted on this rank [J].
+      double spent_energy = 0;
+    };
+  } // namespace Fracture
+} // namespace meshfrac
+
+#endif

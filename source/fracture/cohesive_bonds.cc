@@ -1,0 +1,105 @@
+#include <algorithm>
+#include <meshfrac/fracture/cohesive_bonds.h>
+
+namespace meshfrac
+{
+  namespace Fracture
+  {
+    using namespace dealii;
+
+    CohesiveBonds::CohesiveBonds(const double critical_stress,
+                                 const double fracture_energy)
+      : sigma_c(critical_stress)
+      , fracture_energy(fracture_energy)
+      , delta_c(2 * fracture_energy / critical_stress)
+    {
+    }
+
+
+
+    void
+    CohesiveBonds::add(const std::vector<BondNetwork::BrokenBond> &broken,
+                       const std::vector<double>                  &areas,
+                       const Positions                            &positions)
+    {
+      for (unsigned int k = 0; k < broken.size(); ++k)
+        bonds.push_back(
+          {broken[k].owned,
+           broken[k].partner,
+           broken[k].counted,
+           areas[k],
+           positions(broken[k].owned).distance(positions(broken[k].partner)),
+           0.});
+    }
+
+
+
+    void
+    CohesiveBonds::add_forces(const Positions           &positions,
+                              std::vector<Tensor<1, 3>> &force)
+    {
+      for (Bond &bond : bonds)
+        {
+          const Tensor<1, 3> d =
+            positions(bond.partner) - positions(bond.owned);
+          const double length  = d.norm();
+          const double stretch = length - bond.length;
+          bond.max_stretch     = std::max(bond.max_stretch, stretch);
+          if (stretch <= 0 || bond.max_stretch >= delta_c)
+            continue;
+          const double traction = sigma_c * (1 - bond.max_stretch / delta_c) *
+                                  std::min(stretch / bond.max_stretch, 1.);
+          // The force on the owned end pulls it towards the partner; as an
+          // internal force (M a = f_ext - f_int) it enters with a minus.
+          force[bond.owned] -= (bond.area * traction / length) * d;
+        }
+      // Spent bonds: the full a G_c dissipated. Stable removal keeps every
+      // particle's bonds in the same order on any number of ranks.
+      const auto spent = [&](const Bond &bond) {
+        return bond.max_stretch >= delta_c;
+      };
+      for (const Bond &bond : bonds)
+        if (spent(bond) && bond.counted)
+          spent_energy += bond.area * fracture_energy;
+      bonds.erase(std::remove_if(bonds.begin(), bonds.end(), spent),
+                  bonds.end());
+    }
+
+
+
+    double
+    CohesiveBonds::dissipated_energy(const MPI_Comm comm) const
+    {
+      // Linear softening, unloading towards the origin: a bond stretched to
+      // delta_max has dissipated a sigma_c delta_max / 2.
+      double local = spent_energy;
+      for (const Bond &bond : bonds)
+        if (bond.counted)
+          local += 0.5 * bond.area * sigma_c * bond.max_stretch;
+      return Utilities::MPI::sum(local, comm);
+    }
+
+
+
+    std::vector<std::pair<unsigned int, unsigned int>>
+    CohesiveBonds::holding_pairs() const
+    {
+      std::vector<std::pair<unsigned int, unsigned int>> pairs;
+      for (const Bond &bond : bonds)
+        pairs.emplace_back(bond.owned, bond.partner);
+      return pairs;
+    }
+
+
+
+    std::uint64_t
+    CohesiveBonds::n_bonds(const MPI_Comm comm) const
+    {
+      const std::uint64_t local =
+        std::count_if(bonds.begin(), bonds.end(), [](const Bond &bond) {
+          return bond.counted;
+        });
+      return Utilities::MPI::sum(local, comm);
+    }
+  } // namespace Fracture
+} // namespace meshfrac
