@@ -2,8 +2,8 @@
 // coarsest mesh of the refinement study in doc/fracture.md (a 4 mm long
 // section of the experiment's tube, 2 mm cells, 2 through the wall), elastic,
 // a uniform radial velocity v0 = 150 m/s at t = 0, free ends, fracture at
-// sigma_c = 3 x 275 MPa with a 5% scatter of the critical value, run to the
-// study's end time. Checks:
+// sigma_c = 3 x 275 MPa, cracks starting at flaws (one per 4 mm cube, with a
+// 5% scatter of their critical value), run to the study's end time. Checks:
 //
 // - hoop stress history before fracture: a free thin ring given v0 breathes,
 //   v = v0 cos(w t), w = c / R, c = sqrt(E / rho), so its hoop stress is
@@ -14,23 +14,35 @@
 //   waves from its free faces leave radial and axial ringing (measured: 1.2%
 //   below; the 1/r variation of the strain through the wall adds 0.02%).
 // - first failure time: sigma(t) reaches the critical value, which the
-//   scatter puts within (1 -+ s) sigma_c, at a point whose hoop strain is
+//   scatter puts within (1 -+ s) sigma_c, at a flaw whose hoop strain is
 //   that of the mean radius R times R / r, r between the inner and outer
 //   radius. So the first failure lies between the times at which
 //   sigma(t) r_i / R = (1 - s) sigma_c and sigma(t) r_o / R = (1 + s)
 //   sigma_c (1.533 and 1.787 us), widened by 1% for the ringing (measured:
-//   1.597 us on the 2 mm and 1 mm meshes, 1.524 us on the 0.5 mm mesh).
+//   1.633, 1.597 and 1.551 us from the 2 mm to the 0.5 mm mesh).
 // - fragments: the ring breaks into several pieces, and their count at the
-//   end time lies within the band that the three meshes of the refinement
-//   study gave at 6 us, 4 .. 12 (doc/fracture.md: 12, 9 and 4 from the
-//   coarsest to the finest mesh; not converged, the band is what was
-//   measured). The count has settled: it is the same over the last 2 us of
-//   the run (measured: unchanged from 3.3 us to 10 us).
+//   end time lies within 8 .. 12. The lower bound is physical: a fragment
+//   longer than 2 R sigma_c / (rho c v0) = 16 mm re-loads to sigma_c before
+//   the release waves from its ends meet, so it breaks again (at most 8
+//   fragments of the 127 mm circumference are that long). The upper bound
+//   is the refinement study's largest count (doc/fracture.md: 11, 12 and 9
+//   fragments from the coarsest to the finest mesh). The count has
+//   settled: it is the same over the last 2 us of the run (measured:
+//   unchanged from 3.05 us to 6 us).
 // - energy balance after fracture: the largest energy error (kinetic +
 //   internal - external, over the peak energy) over the whole run stays
 //   below 1e-3. A deactivated point releases its elastic energy into the
 //   internal work; had that been lost, the error would be of the order of
 //   the drop of the internal energy at fracture (~8% of the peak energy).
+//
+// - fracture energy: the same ring with Fracture energy G_c = 30 kJ/m^2
+//   (cohesive bonds, Fracture::CohesiveBonds). Once its cracks have opened
+//   beyond delta_c (this coarse mesh: all of them; 11 fragments) the
+//   dissipated energy is G_c times the area separated: n fragments of a
+//   closed ring, n cross-sections of 4 x 0.89 mm. The bond areas V / S(n)
+//   are exact for a uniform lattice in the bulk; the free faces of the
+//   wall, 2 cells thick, perturb them (measured: 1.0001). Checked within
+//   1%, with the energy balance.
 //
 // The printed values are the same on 1 and 2 ranks (the facets are gathered
 // and sorted by position, bond breaking and the fragment count are
@@ -119,8 +131,9 @@ main(int argc, char **argv)
     --settled_since;
   log << "fragments at " << time.back() * 1e6 << " us: " << count
       << ", the same since " << time[settled_since] * 1e6 << " us\n";
-  log.check(count >= 4 && count <= 12,
-            "fragment count within the refinement study's band 4 .. 12");
+  log.check(count >= 8 && count <= 12,
+            "fragment count within 8 (re-loading bound) .. 12 (refinement "
+            "study)");
   log.check(time.back() - time[settled_since] >= 2e-6,
             "fragment count settled over the last 2 us");
 
@@ -129,5 +142,30 @@ main(int argc, char **argv)
   log << std::scientific << std::setprecision(1)
       << "largest energy error / peak energy: " << largest_error << '\n';
   log.check(largest_error < 1e-3, "energy balance holds after fracture");
+
+  // The same ring with a fracture energy.
+  const double G_c = 3e4;
+  meshfrac_test::run_meshfrac(input.str() + "set Output directory = cohesive\n"
+                                            "subsection Fracture\n"
+                                            "  set Fracture energy = 3e4\n"
+                                            "end\n");
+  const auto cohesive = meshfrac_test::read_csv("cohesive/statistics.csv");
+  const std::vector<double> &cohesive_fragments = cohesive[8],
+                            &cohesive_error     = cohesive[9],
+                            &dissipated         = cohesive[15];
+  const double separated = cohesive_fragments.back() * G_c * h * length;
+  log << std::fixed << std::setprecision(0)
+      << "with G_c = 30 kJ/m^2: fragments " << cohesive_fragments.back()
+      << std::setprecision(4) << ", dissipated energy / (fragments G_c A): "
+      << dissipated.back() / separated << '\n';
+  log.check(std::abs(dissipated.back() / separated - 1) < 0.01,
+            "the separated cracks dissipate G_c per unit area (1%)");
+  const double largest_cohesive_error =
+    *std::max_element(cohesive_error.begin(), cohesive_error.end());
+  log << std::scientific << std::setprecision(1)
+      << "largest energy error / peak energy: " << largest_cohesive_error
+      << '\n';
+  log.check(largest_cohesive_error < 1e-3,
+            "energy balance holds with the cohesive work");
   return log.status();
 }

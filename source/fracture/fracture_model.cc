@@ -9,6 +9,7 @@
 #include <meshfrac/fracture/fragment_count.h>
 #include <numeric>
 #include <optional>
+#include <tuple>
 
 namespace meshfrac
 {
@@ -28,20 +29,40 @@ namespace meshfrac
         return z ^ (z >> 31);
       }
 
+      /// A number in [0, 1) that depends only on @p key and @p salt.
+      double
+      unit_hash(const std::array<std::int64_t, 3> &key, const unsigned int salt)
+      {
+        std::uint64_t h = 0x9e3779b97f4a7c15ULL + salt;
+        for (unsigned int d = 0; d < 3; ++d)
+          h = mix(h ^ static_cast<std::uint64_t>(key[d]));
+        return (h >> 11) * 0x1.0p-53;
+      }
+
       /// A number in [-1, 1) that depends only on @p x (to 1 nm).
       double
       position_hash(const Point<3> &x)
       {
-        std::uint64_t h = 0x9e3779b97f4a7c15ULL;
-        for (unsigned int d = 0; d < 3; ++d)
-          h = mix(h ^ static_cast<std::uint64_t>(std::llround(x[d] * 1e9)));
-        return 2. * (h >> 11) * 0x1.0p-53 - 1.;
+        return 2. * unit_hash({std::llround(x[0] * 1e9),
+                               std::llround(x[1] * 1e9),
+                               std::llround(x[2] * 1e9)},
+                              0) -
+               1.;
+      }
+
+      /// The cube of side @p spacing that contains @p x.
+      std::array<std::int64_t, 3>
+      cube_of(const Point<3> &x, const double spacing)
+      {
+        return {static_cast<std::int64_t>(std::floor(x[0] / spacing)),
+                static_cast<std::int64_t>(std::floor(x[1] / spacing)),
+                static_cast<std::int64_t>(std::floor(x[2] / spacing))};
       }
 
       /// Doubles per candidate record of the gather: criterion over
       /// critical value, centre, normal, radius, tributary area, rank, local
-      /// point.
-      constexpr unsigned int record_size = 11;
+      /// point, may it start a crack.
+      constexpr unsigned int record_size = 12;
 
       /// Half-width of the band about a facet's plane, in facet radii, in
       /// which a shielded point may still fail (see shielded()): a quarter
@@ -85,7 +106,9 @@ namespace meshfrac
         system.material_volume();
       for (const double m : particle_masses)
         particle_volumes.push_back(m / density);
-      if (parameters.critical_value_scatter != 0)
+      if (parameters.flaw_spacing > 0)
+        find_flaws();
+      else if (parameters.critical_value_scatter != 0)
         for (unsigned int q = 0; q < system.n_local_points(); ++q)
           critical_scale.push_back(1 +
                                    parameters.critical_value_scatter *
@@ -119,15 +142,94 @@ namespace meshfrac
 
 
 
+    void
+    FractureModel::find_flaws()
+    {
+      // This rank's nearest point to each cube's flaw position: cube,
+      // distance, position.
+      const double spacing = parameters.flaw_spacing;
+      std::map<std::array<std::int64_t, 3>, std::array<double, 4>> nearest;
+      for (unsigned int q = 0; q < system.n_local_points(); ++q)
+        {
+          const Point<3> &x    = system.reference_point(q);
+          const auto      cube = cube_of(x, spacing);
+          Point<3>        flaw;
+          for (unsigned int d = 0; d < 3; ++d)
+            flaw[d] = spacing * (cube[d] + unit_hash(cube, 1 + d));
+          const std::array<double, 4> candidate = {x.distance(flaw),
+                                                   x[0],
+                                                   x[1],
+                                                   x[2]};
+          const auto                  it        = nearest.find(cube);
+          if (it == nearest.end() || candidate < it->second)
+            nearest[cube] = candidate;
+        }
+      std::vector<double> records;
+      for (const auto &[cube, candidate] : nearest)
+        {
+          records.insert(records.end(), cube.begin(), cube.end());
+          records.insert(records.end(), candidate.begin(), candidate.end());
+        }
+      for (const std::vector<double> &from_rank :
+           Utilities::MPI::all_gather(system.particles().get_communicator(),
+                                      records))
+        for (unsigned int r = 0; r < from_rank.size(); r += 7)
+          {
+            const std::array<std::int64_t, 3> cube = {
+              std::llround(from_rank[r]),
+              std::llround(from_rank[r + 1]),
+              std::llround(from_rank[r + 2])};
+            const std::array<double, 4> candidate = {from_rank[r + 3],
+                                                     from_rank[r + 4],
+                                                     from_rank[r + 5],
+                                                     from_rank[r + 6]};
+            const auto                  it        = nearest.find(cube);
+            if (it == nearest.end() || candidate < it->second)
+              nearest[cube] = candidate;
+          }
+      flaw_scale.assign(system.n_local_points(), 0.);
+      for (unsigned int q = 0; q < system.n_local_points(); ++q)
+        {
+          const Point<3> &x    = system.reference_point(q);
+          const auto      cube = cube_of(x, spacing);
+          const auto     &best = nearest.at(cube);
+          if (best[1] == x[0] && best[2] == x[1] && best[3] == x[2])
+            flaw_scale[q] = 1 + parameters.critical_value_scatter *
+                                  (2 * unit_hash(cube, 0) - 1);
+        }
+    }
+
+
+
+    bool
+    FractureModel::could_extend(const Point<3> &x, const double radius) const
+    {
+      BoundingBox<3> box(std::make_pair(x, x));
+      box.extend(parameters.shielding_factor * max_facet_radius);
+      return facet_tree.qbegin(bgi::intersects(box)) != facet_tree.qend() ||
+             visibility.nearest_point(x, 2 * radius, n_initial_obstacles)
+               .has_value();
+    }
+
+
+
     double
     FractureModel::criterion_ratio(const unsigned int q,
-                                   const double       principal_stress) const
+                                   const double       principal_stress,
+                                   bool              &may_nucleate) const
     {
       double ratio = reads_stress ? principal_stress / sigma_c : 0;
       if (reads_plastic_strain)
         ratio = std::max(ratio,
                          system.equivalent_plastic_strain(q) /
                            parameters.critical_plastic_strain);
+      if (!flaw_scale.empty())
+        {
+          const double as_flaw = flaw_scale[q] > 0 ? ratio / flaw_scale[q] : 0;
+          may_nucleate         = as_flaw >= 1;
+          return std::max(ratio, as_flaw);
+        }
+      may_nucleate = true;
       return critical_scale.empty() ? ratio : ratio / critical_scale[q];
     }
 
@@ -239,7 +341,9 @@ namespace meshfrac
                 bound                             = trace(sigma) / 3 +
                         std::sqrt(2. / 3.) * deviator(sigma).norm();
               }
-            largest = std::max(largest, criterion_ratio(q, bound));
+            bool may_nucleate;
+            largest =
+              std::max(largest, criterion_ratio(q, bound, may_nucleate));
           }
       const bool smoothed_criterion = reads_stress && !at_quadrature_points;
       if (Utilities::MPI::max(largest, comm) <
@@ -247,7 +351,10 @@ namespace meshfrac
         return 0;
       const std::vector<SymmetricTensor<2, 3>> stress =
         system.smoothed_stresses();
-      std::vector<std::pair<unsigned int, double>> local_candidates;
+      // Points that fail only as extensions (with flaws) are candidates
+      // only near a crack or an initial obstacle: in a uniformly loaded
+      // body above the critical value every point would be one, every step.
+      std::vector<std::tuple<unsigned int, double, bool>> local_candidates;
       for (unsigned int q = 0; q < system.n_local_points(); ++q)
         if (system.is_active(q))
           {
@@ -255,13 +362,18 @@ namespace meshfrac
               !reads_stress        ? 0 :
               at_quadrature_points ? eigenvalues(system.cauchy_stress(q))[0] :
                                      eigenvalues(stress[q])[0];
-            const double ratio = criterion_ratio(q, principal_stress);
-            if (ratio >= 1)
-              local_candidates.emplace_back(q, ratio);
+            bool         may_nucleate;
+            const double ratio =
+              criterion_ratio(q, principal_stress, may_nucleate);
+            if (ratio >= 1 &&
+                (may_nucleate || could_extend(system.reference_point(q),
+                                              parameters.facet_size_factor *
+                                                system.support_radius_at(q))))
+              local_candidates.emplace_back(q, ratio, may_nucleate);
           }
 
       std::vector<double> records;
-      for (const auto &[q, ratio] : local_candidates)
+      for (const auto &[q, ratio, may_nucleate] : local_candidates)
         {
           const Point<3> &x = system.reference_point(q);
           // The reference normal of the current principal plane: F^T n.
@@ -280,7 +392,8 @@ namespace meshfrac
                             system.support_radius_at(q),
                           std::pow(system.point_weight(q), 2. / 3.),
                           double(rank),
-                          double(q)});
+                          double(q),
+                          double(may_nucleate)});
         }
 
       // All ranks' candidates, the most overloaded first (ties by
@@ -323,6 +436,7 @@ namespace meshfrac
           insert(facet,
                  record[9] == rank ? static_cast<unsigned int>(record[10]) :
                                      numbers::invalid_unsigned_int,
+                 record[11] != 0,
                  regions);
         }
       rebuild(regions, n_before, true);
@@ -336,7 +450,7 @@ namespace meshfrac
     {
       std::vector<BoundingBox<3>> regions;
       for (const CrackFacet &facet : facets)
-        insert(facet, numbers::invalid_unsigned_int, regions);
+        insert(facet, numbers::invalid_unsigned_int, true, regions);
       rebuild(regions, all_facets.size(), false);
       return regions.size();
     }
@@ -346,6 +460,7 @@ namespace meshfrac
     void
     FractureModel::insert(CrackFacet                   facet,
                           const unsigned int           failed_point,
+                          const bool                   may_nucleate,
                           std::vector<BoundingBox<3>> &regions)
     {
       unsigned int host;
@@ -361,6 +476,9 @@ namespace meshfrac
         obstacle = visibility.nearest_point(facet.centre,
                                             2 * facet.radius,
                                             n_initial_obstacles);
+      // Away from cracks and obstacles only a flaw starts a crack.
+      if (host == numbers::invalid_unsigned_int && !obstacle && !may_nucleate)
+        return;
       if (obstacle)
         {
           const double offset =

@@ -59,6 +59,19 @@ namespace meshfrac
           "Relative half-width s of a uniform scatter of the critical value: "
           "each point fails at (1 + s xi) times it, xi in [-1, 1) a "
           "deterministic hash of the point's position (0: no scatter).");
+        prm.declare_entry(
+          "Flaw spacing",
+          "0",
+          Double(),
+          "[m] 0: every point may start a crack, at its critical value "
+          "scattered by Critical value scatter. Positive: new cracks start "
+          "only at flaws, one per cube of this side (a fixed grid in space): "
+          "the cell quadrature point nearest to a hashed position in the "
+          "cube, failing at (1 + s xi) times the critical value, xi in "
+          "[-1, 1) a hash of the cube, s = Critical value scatter. Elsewhere "
+          "points fail at the critical value itself, and only as extensions "
+          "of a crack or of the notch. The flaw population is then the "
+          "same on any mesh.");
         prm.declare_entry("Evaluation interval",
                           "1",
                           Integer(),
@@ -120,6 +133,7 @@ namespace meshfrac
         critical_stress_factor  = prm.get_double("Critical stress factor");
         critical_plastic_strain = prm.get_double("Critical plastic strain");
         critical_value_scatter  = prm.get_double("Critical value scatter");
+        flaw_spacing            = prm.get_double("Flaw spacing");
         const long interval     = prm.get_integer("Evaluation interval");
         require_input(interval >= 1,
                       describe_entry("Fracture/Evaluation interval",
@@ -145,6 +159,9 @@ namespace meshfrac
                     describe_entry("Fracture/Critical value scatter",
                                    critical_value_scatter) +
                       " must be in [0, 1)");
+      require_input(flaw_spacing >= 0,
+                    describe_entry("Fracture/Flaw spacing", flaw_spacing) +
+                      " must not be negative");
       require_input(facet_size_factor > 0,
                     describe_entry("Fracture/Facet size factor",
                                    facet_size_factor) +

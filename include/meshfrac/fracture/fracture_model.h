@@ -26,7 +26,11 @@ namespace meshfrac
      * as in the paper, interpolated) reaching Critical stress factor x
      * yield stress (or the equivalent plastic strain reaching its critical
      * value), each point's critical value scattered by a deterministic hash
-     * of its position if asked. A failed point
+     * of its position if asked. With a Flaw spacing, only flaws start
+     * cracks (find_flaws(): one point per cube of that side, with the
+     * scattered critical value); the other points fail at the critical
+     * value as extensions of a crack or of an initial obstacle. A failed
+     * point
      *
      *  - is deactivated (carries no stress from then on; the particles keep
      *    their mass), and
@@ -165,6 +169,23 @@ namespace meshfrac
       shielded(dealii::Point<3> &x, unsigned int &host) const;
 
       /**
+       * The flaws (Flaw spacing > 0): in every cube of the grid of that
+       * side, the cell quadrature point (of all ranks) nearest to a hashed
+       * position in the cube, ties by position. Sets flaw_scale. Collective.
+       */
+      void
+      find_flaws();
+
+      /**
+       * Could a failure at @p x, with a facet of radius @p radius, extend a
+       * crack or an initial obstacle? True if a facet centre lies within the
+       * shielding reach or an initial obstacle within 2 @p radius (what
+       * insert() looks for).
+       */
+      bool
+      could_extend(const dealii::Point<3> &x, double radius) const;
+
+      /**
        * Put @p facet (the same on every rank) into the crack surface unless
        * shielded(): its triangles, and the strip that joins it to the facet
        * it extends, or, for the first facet of a crack, to an initial
@@ -178,6 +199,7 @@ namespace meshfrac
       void
       insert(CrackFacet                           facet,
              unsigned int                         failed_point,
+             bool                                 may_nucleate,
              std::vector<dealii::BoundingBox<3>> &regions);
 
       /// Rebuild what the facets in @p regions affect: the shape tables
@@ -220,10 +242,15 @@ namespace meshfrac
        * critical value (scattered if asked; failure at 1), the larger of
        * the two for Criterion = stress or plastic strain. The stress part
        * reads @p principal_stress, the max principal stress (or a bound on
-       * it) that the criterion reads at the point.
+       * it) that the criterion reads at the point. With flaws, the larger of
+       * the ratio to the critical value (growth) and, at a flaw, to its
+       * scattered value; @p may_nucleate tells whether the point has
+       * reached its value as a flaw (without flaws: whenever it fails).
        */
       double
-      criterion_ratio(unsigned int q, double principal_stress) const;
+      criterion_ratio(unsigned int q,
+                      double       principal_stress,
+                      bool        &may_nucleate) const;
 
       const FractureParameters parameters;
       const double             sigma_c;
@@ -234,7 +261,10 @@ namespace meshfrac
       const bool reads_stress, reads_plastic_strain;
       /// Per local point 1 + s xi, the factor of Critical value scatter on
       /// its critical values (empty without scatter).
-      std::vector<double>         critical_scale;
+      std::vector<double> critical_scale;
+      /// With flaws, per local point 1 + s xi at a flaw, else 0 (empty
+      /// without flaws).
+      std::vector<double>         flaw_scale;
       Solvers::EFGExplicitSystem &system;
       EFG::Visibility<3>         &visibility;
       /// The obstacles before any facet (notch, pre-existing cracks).

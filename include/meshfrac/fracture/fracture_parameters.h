@@ -26,6 +26,9 @@ namespace meshfrac
       double      critical_plastic_strain = 1.0;
       /// Relative half-width of the uniform scatter of the critical value.
       double critical_value_scatter = 0;
+      /// Side of the cubes with one flaw each [m]; 0: every point may
+      /// start a crack.
+      double flaw_spacing = 0;
       /// Evaluate the criterion every this many steps.
       unsigned int evaluation_interval = 1;
       /// Facet radius over the mean support radius at the failed point.
