@@ -142,6 +142,19 @@ main(int argc, char **argv)
                     mesh_only,
                   "Fracture/Critical value scatter = 1.5 must be in [0, 1)");
   check_bad_input(log,
+                  "negative_fracture_energy",
+                  "subsection Fracture\n  set Fracture energy = -1\n"
+                  "end\n" +
+                    mesh_only,
+                  "Fracture/Fracture energy = -1 must not be negative");
+  check_bad_input(log,
+                  "shell_with_flaws",
+                  "subsection Fracture\n  set Flaw spacing = 1e-3\nend\n"
+                  "subsection Solver\n  set Method = Mindlin shell\nend\n" +
+                    mesh_only,
+                  "Fracture/Fracture energy and Fracture/Flaw spacing are "
+                  "for the EFG bonds");
+  check_bad_input(log,
                   "nodal_with_fracture",
                   "subsection EFG\n  set Integration = particles\nend\n" +
                     mesh_only,

@@ -61,6 +61,13 @@ namespace meshfrac
                     parameters.fracture.criterion == "max principal stress",
                   "Solver/Method = Mindlin shell erodes elements by "
                   "Fracture/Criterion = max principal stress only");
+    require_input(solver.method != "Mindlin shell" ||
+                    !parameters.fracture.enable ||
+                    (parameters.fracture.fracture_energy == 0 &&
+                     parameters.fracture.flaw_spacing == 0),
+                  "Solver/Method = Mindlin shell erodes elements at once: "
+                  "Fracture/Fracture energy and Fracture/Flaw spacing are "
+                  "for the EFG bonds (set them to 0)");
     require_input(solver.analysis != "static" ||
                     parameters.material.model == "elastic",
                   "Solver/Analysis = static is linear elastic: Material/Model "
