@@ -116,8 +116,11 @@ namespace meshfrac
     {
       double sum = 0;
       for (unsigned int b = bond_start[i]; b < bond_start[i + 1]; ++b)
-        sum += std::abs(
-          (particles->position(partner[b]) - particles->position(i)) * normal);
+        {
+          const Tensor<1, 3> xi =
+            particles->position(partner[b]) - particles->position(i);
+          sum += std::pow(xi * normal, 2) / xi.norm();
+        }
       return 0.5 * sum;
     }
 

@@ -19,7 +19,7 @@ namespace meshfrac
 
     void
     CohesiveBonds::add(const std::vector<BondNetwork::BrokenBond> &broken,
-                       const std::vector<double>                  &areas,
+                       const std::vector<Share>                   &shares,
                        const Positions                            &positions)
     {
       for (unsigned int k = 0; k < broken.size(); ++k)
@@ -27,7 +27,8 @@ namespace meshfrac
           {broken[k].owned,
            broken[k].partner,
            broken[k].counted,
-           areas[k],
+           shares[k].area,
+           std::max(shares[k].cosine, min_cosine),
            positions(broken[k].owned).distance(positions(broken[k].partner)),
            0.});
     }
@@ -43,24 +44,24 @@ namespace meshfrac
           const Tensor<1, 3> d =
             positions(bond.partner) - positions(bond.owned);
           const double length  = d.norm();
-          const double stretch = length - bond.length;
-          bond.max_stretch     = std::max(bond.max_stretch, stretch);
-          if (stretch <= 0 || bond.max_stretch >= delta_c)
+          const double opening = (length - bond.length) / bond.cosine;
+          bond.max_opening     = std::max(bond.max_opening, opening);
+          if (opening <= 0 || bond.max_opening >= delta_c)
             continue;
-          const double traction = sigma_c * (1 - bond.max_stretch / delta_c) *
-                                  std::min(stretch / bond.max_stretch, 1.);
+          const double traction = sigma_c * (1 - bond.max_opening / delta_c) *
+                                  std::min(opening / bond.max_opening, 1.);
           // The force on the owned end pulls it towards the partner; as an
           // internal force (M a = f_ext - f_int) it enters with a minus.
           force[bond.owned] -= (bond.area * traction / length) * d;
         }
-      // Spent bonds: the full a G_c dissipated. Stable removal keeps every
+      // Spent bonds: the full a c G_c dissipated. Stable removal keeps every
       // particle's bonds in the same order on any number of ranks.
       const auto spent = [&](const Bond &bond) {
-        return bond.max_stretch >= delta_c;
+        return bond.max_opening >= delta_c;
       };
       for (const Bond &bond : bonds)
         if (spent(bond) && bond.counted)
-          spent_energy += bond.area * fracture_energy;
+          spent_energy += bond.area * bond.cosine * fracture_energy;
       bonds.erase(std::remove_if(bonds.begin(), bonds.end(), spent),
                   bonds.end());
     }
@@ -70,12 +71,13 @@ namespace meshfrac
     double
     CohesiveBonds::dissipated_energy(const MPI_Comm comm) const
     {
-      // Linear softening, unloading towards the origin: a bond stretched to
-      // delta_max has dissipated a sigma_c delta_max / 2.
+      // Linear softening, unloading towards the origin: a bond opened to
+      // delta_max (stretched to c delta_max) has dissipated
+      // a c sigma_c delta_max / 2.
       double local = spent_energy;
       for (const Bond &bond : bonds)
         if (bond.counted)
-          local += 0.5 * bond.area * sigma_c * bond.max_stretch;
+          local += 0.5 * bond.area * bond.cosine * sigma_c * bond.max_opening;
       return Utilities::MPI::sum(local, comm);
     }
 

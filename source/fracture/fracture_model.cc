@@ -522,7 +522,7 @@ namespace meshfrac
         bond_network.break_blocked(visibility, regions);
       if (cohesion && cohesive)
         cohesion->add(broken,
-                      cohesive_areas(broken, first_new_facet),
+                      cohesive_shares(broken, first_new_facet),
                       [this](const unsigned int i) {
                         return particle_position(i);
                       });
@@ -530,8 +530,8 @@ namespace meshfrac
 
 
 
-    std::vector<double>
-    FractureModel::cohesive_areas(
+    std::vector<CohesiveBonds::Share>
+    FractureModel::cohesive_shares(
       const std::vector<BondNetwork::BrokenBond> &broken,
       const unsigned int                          first_new_facet) const
     {
@@ -539,9 +539,9 @@ namespace meshfrac
       // V / S(n) at the owned end of each record, keyed by the ends'
       // global indices (owned, partner).
       using Key = std::pair<types::global_dof_index, types::global_dof_index>;
-      std::map<Key, double> end_area;
-      std::vector<double>   records;
-      std::vector<double>   areas(broken.size());
+      std::map<Key, double>             end_area;
+      std::vector<double>               records;
+      std::vector<CohesiveBonds::Share> shares(broken.size());
       for (unsigned int k = 0; k < broken.size(); ++k)
         {
           const unsigned int i = broken[k].owned, j = broken[k].partner;
@@ -553,14 +553,18 @@ namespace meshfrac
             if (middle.distance_square(all_facets[f].centre) <
                 middle.distance_square(all_facets[nearest].centre))
               nearest = f;
-          const double moment =
-            bond_network.crossing_moment(i, all_facets[nearest].normal);
-          areas[k] = moment > 0 ? particle_volumes[i] / moment : 0;
+          const Tensor<1, 3> &normal = all_facets[nearest].normal;
+          const Tensor<1, 3> xi = particles.position(j) - particles.position(i);
+          const double       moment = bond_network.crossing_moment(i, normal);
+          shares[k].area   = moment > 0 ? particle_volumes[i] / moment : 0;
+          shares[k].cosine = std::abs(xi * normal) / xi.norm();
           const Key key{particles.global_index(i), particles.global_index(j)};
-          end_area[key] = areas[k];
+          end_area[key] = shares[k].area;
           if (j >= particles.n_locally_owned())
             records.insert(records.end(),
-                           {double(key.first), double(key.second), areas[k]});
+                           {double(key.first),
+                            double(key.second),
+                            shares[k].area});
         }
       // The other ranks' ends of the bonds between ranks.
       for (const std::vector<double> &from_rank :
@@ -573,9 +577,9 @@ namespace meshfrac
             end_area.find(Key(particles.global_index(broken[k].partner),
                               particles.global_index(broken[k].owned)));
           if (other != end_area.end())
-            areas[k] = 0.5 * (areas[k] + other->second);
+            shares[k].area = 0.5 * (shares[k].area + other->second);
         }
-      return areas;
+      return shares;
     }
 
 

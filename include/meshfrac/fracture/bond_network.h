@@ -68,11 +68,12 @@ namespace meshfrac
       damage() const;
 
       /**
-       * S_I(n): half the sum of |(X_J - X_I) . n| over all initial bonds of
-       * owned particle @p i. Particles of volume V whose bonds are those of
-       * I have S_I / V bonds crossing a unit area of a plane with normal
-       * @p normal (each bond once), so V / S_I is the crack area a bond of
-       * I cut by such a plane stands for.
+       * S_I(n): half the sum of (xi . n)^2 / |xi| over all initial bonds
+       * xi = X_J - X_I of owned particle @p i, n = @p normal. Particles of
+       * volume V whose bonds are those of I have (1 / V) |xi . n| bonds xi
+       * crossing a unit area of a plane with normal n (each bond once); if
+       * each stands for the area a = V / S_I, the cosines |xi . n| / |xi| of
+       * the bonds crossing a unit area, weighted by a, sum to one.
        */
       double
       crossing_moment(unsigned int i, const dealii::Tensor<1, 3> &normal) const;

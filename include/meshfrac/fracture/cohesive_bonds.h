@@ -15,21 +15,25 @@ namespace meshfrac
     /**
      * Cohesive forces across cracks: a fracture energy G_c for the bond
      * breaking of FractureModel. Each bond a crack breaks stands for a part
-     * a of the crack area (FractureModel computes it from the bond density
-     * across the crack's plane). A broken bond then pulls its two particles
-     * together with a central force a t(delta) along their current segment,
-     * delta its stretch since it broke, by the extrinsic linear softening
-     * law
+     * a of the crack area and makes the angle with cosine c with the
+     * crack's normal (FractureModel computes both from the bond density
+     * across the crack's plane, so that the a c of the bonds across a unit
+     * area sum to one). A broken bond then pulls its two particles together
+     * with a central force a t(delta) along their current segment, by the
+     * extrinsic linear softening law
      *
      *   t = sigma_c (1 - delta_max / delta_c) min(delta / delta_max, 1),
      *   delta_c = 2 G_c / sigma_c,
      *
-     * (delta_max the largest stretch so far; unloading towards the origin,
-     * no force in compression). A bond stretched to delta_c is spent: it
-     * has dissipated a G_c, so a crack opened everywhere has dissipated
-     * G_c times its area. The force is the work-conjugate of the stretch, so
-     * the integrator's internal work includes the cohesive work and the
-     * energy balance holds.
+     * of the opening delta = s / c that the bond's stretch s since it broke
+     * stands for (a normal opening w stretches the bond by about c w);
+     * delta_max is the largest opening so far; unloading towards the
+     * origin, no force in compression. In mode I the bonds across a unit
+     * area then carry the normal traction t(w), and all of them are spent
+     * at w = delta_c, when each has dissipated a c G_c: G_c per unit area.
+     * The force is the work-conjugate of the stretch, so the integrator's
+     * internal work includes the cohesive work and the energy balance
+     * holds.
      *
      * Storage follows BondNetwork: a bond between two owned particles, or
      * two ranks' particles, is stored once from each end, and each end
@@ -47,15 +51,26 @@ namespace meshfrac
       /// energy @p fracture_energy [J/m^2] (positive).
       CohesiveBonds(double critical_stress, double fracture_energy);
 
+      /// The crack area a bond stands for [m^2] and the cosine of its angle
+      /// with the crack's normal.
+      struct Share
+      {
+        double area, cosine;
+      };
+
       /**
        * Give the bonds @p bonds, broken now, their cohesive force: bond k
-       * stands for the crack area @p areas[k] [m^2]; their lengths now
-       * (from @p positions) are those of zero stretch.
+       * has the share @p shares[k] (cosine floored at min_cosine); their
+       * lengths now (from @p positions) are those of zero stretch.
        */
       void
       add(const std::vector<BondNetwork::BrokenBond> &bonds,
-          const std::vector<double>                  &areas,
+          const std::vector<Share>                   &shares,
           const Positions                            &positions);
+
+      /// The smallest cosine a bond is given: a bond nearly in the crack's
+      /// plane is spent at a tenth of delta_c of stretch.
+      static constexpr double min_cosine = 0.1;
 
       /**
        * Add the internal force of the cohesive bonds at the current
@@ -93,7 +108,7 @@ namespace meshfrac
       {
         unsigned int owned, partner;
         bool         counted;
-        double       area, length, max_stretch;
+        double       area, cosine, length, max_opening;
       };
 
       const double      sigma_c, fracture_energy, delta_c;

@@ -212,16 +212,17 @@ namespace meshfrac
               bool                                       cohesive);
 
       /**
-       * The crack area each of the bonds @p broken (this rank's records of
-       * the bonds just broken) stands for: the mean of V / S(n) of its two
-       * ends (BondNetwork::crossing_moment(); V the particle volume), n the
-       * normal of the facet from @p first_new_facet on nearest to the
-       * bond's midpoint. A bond's two records (on one or two ranks) get the
-       * same area. Collective.
+       * The share of the crack of each of the bonds @p broken (this rank's
+       * records of the bonds just broken): the area it stands for, the mean
+       * of V / S(n) of its two ends (BondNetwork::crossing_moment(); V the
+       * particle volume), and the cosine of its angle with n, the normal of
+       * the facet from @p first_new_facet on nearest to the bond's
+       * midpoint. A bond's two records (on one or two ranks) get the same
+       * share. Collective.
        */
-      std::vector<double>
-      cohesive_areas(const std::vector<BondNetwork::BrokenBond> &broken,
-                     unsigned int first_new_facet) const;
+      std::vector<CohesiveBonds::Share>
+      cohesive_shares(const std::vector<BondNetwork::BrokenBond> &broken,
+                      unsigned int first_new_facet) const;
 
       /// The current position X_I + u_I of local particle @p i.
       dealii::Point<3>
