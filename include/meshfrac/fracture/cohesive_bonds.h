@@ -37,7 +37,7 @@ namespace meshfrac
      *
      * Storage follows BondNetwork: a bond between two owned particles, or
      * two ranks' particles, is stored once from each end, and each end
-     * gets its force from its own record (with the same area): the same
+     * gets its force from its own record (with the same share): the same
      * forces on any number of ranks. The particle position is X_I + u_I,
      * with u_I the displacement coefficient of particle I.
      */
@@ -75,7 +75,7 @@ namespace meshfrac
       /**
        * Add the internal force of the cohesive bonds at the current
        * @p positions to @p force (one entry per owned particle), and update
-       * their largest stretches; spent bonds are dropped. Call once per
+       * their largest openings; spent bonds are dropped. Call once per
        * step.
        */
       void
