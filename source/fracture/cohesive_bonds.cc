@@ -46,7 +46,15 @@ namespace meshfrac
           const double length  = d.norm();
           const double opening = (length - bond.length) / bond.cosine;
           bond.max_opening     = std::max(bond.max_opening, opening);
-          if (opening <= 0 || bond.max_opening >= delta_c)
+          // Spent now: the full a c G_c dissipated (the bond is dropped
+          // below).
+          if (bond.max_opening >= delta_c)
+            {
+              if (bond.counted)
+                spent_energy += bond.area * bond.cosine * fracture_energy;
+              continue;
+            }
+          if (opening <= 0)
             continue;
           const double traction = sigma_c * (1 - bond.max_opening / delta_c) *
                                   std::min(opening / bond.max_opening, 1.);
@@ -54,15 +62,13 @@ namespace meshfrac
           // internal force (M a = f_ext - f_int) it enters with a minus.
           force[bond.owned] -= (bond.area * traction / length) * d;
         }
-      // Spent bonds: the full a c G_c dissipated. Stable removal keeps every
-      // particle's bonds in the same order on any number of ranks.
-      const auto spent = [&](const Bond &bond) {
-        return bond.max_opening >= delta_c;
-      };
-      for (const Bond &bond : bonds)
-        if (spent(bond) && bond.counted)
-          spent_energy += bond.area * bond.cosine * fracture_energy;
-      bonds.erase(std::remove_if(bonds.begin(), bonds.end(), spent),
+      // Stable removal keeps every particle's bonds in the same order on any
+      // number of ranks.
+      bonds.erase(std::remove_if(bonds.begin(),
+                                 bonds.end(),
+                                 [&](const Bond &bond) {
+                                   return bond.max_opening >= delta_c;
+                                 }),
                   bonds.end());
     }
 

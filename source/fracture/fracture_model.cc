@@ -98,14 +98,11 @@ namespace meshfrac
       for (unsigned int i = 0; i < system.particles().n_locally_owned(); ++i)
         particle_masses.push_back(system.particle_mass(i));
       // The lumped masses sum to rho V (partition of unity).
-      const double density =
-        Utilities::MPI::sum(std::accumulate(particle_masses.begin(),
-                                            particle_masses.end(),
-                                            0.),
-                            system.particles().get_communicator()) /
-        system.material_volume();
-      for (const double m : particle_masses)
-        particle_volumes.push_back(m / density);
+      density = Utilities::MPI::sum(std::accumulate(particle_masses.begin(),
+                                                    particle_masses.end(),
+                                                    0.),
+                                    system.particles().get_communicator()) /
+                system.material_volume();
       if (parameters.flaw_spacing > 0)
         find_flaws();
       else if (parameters.critical_value_scatter != 0)
@@ -149,6 +146,12 @@ namespace meshfrac
       // distance, position.
       const double spacing = parameters.flaw_spacing;
       std::map<std::array<std::int64_t, 3>, std::array<double, 4>> nearest;
+      const auto keep_nearer = [&](const std::array<std::int64_t, 3> &cube,
+                                   const std::array<double, 4> &candidate) {
+        const auto it = nearest.find(cube);
+        if (it == nearest.end() || candidate < it->second)
+          nearest[cube] = candidate;
+      };
       for (unsigned int q = 0; q < system.n_local_points(); ++q)
         {
           const Point<3> &x    = system.reference_point(q);
@@ -156,13 +159,7 @@ namespace meshfrac
           Point<3>        flaw;
           for (unsigned int d = 0; d < 3; ++d)
             flaw[d] = spacing * (cube[d] + unit_hash(cube, 1 + d));
-          const std::array<double, 4> candidate = {x.distance(flaw),
-                                                   x[0],
-                                                   x[1],
-                                                   x[2]};
-          const auto                  it        = nearest.find(cube);
-          if (it == nearest.end() || candidate < it->second)
-            nearest[cube] = candidate;
+          keep_nearer(cube, {x.distance(flaw), x[0], x[1], x[2]});
         }
       std::vector<double> records;
       for (const auto &[cube, candidate] : nearest)
@@ -174,19 +171,13 @@ namespace meshfrac
            Utilities::MPI::all_gather(system.particles().get_communicator(),
                                       records))
         for (unsigned int r = 0; r < from_rank.size(); r += 7)
-          {
-            const std::array<std::int64_t, 3> cube = {
-              std::llround(from_rank[r]),
-              std::llround(from_rank[r + 1]),
-              std::llround(from_rank[r + 2])};
-            const std::array<double, 4> candidate = {from_rank[r + 3],
-                                                     from_rank[r + 4],
-                                                     from_rank[r + 5],
-                                                     from_rank[r + 6]};
-            const auto                  it        = nearest.find(cube);
-            if (it == nearest.end() || candidate < it->second)
-              nearest[cube] = candidate;
-          }
+          keep_nearer({std::llround(from_rank[r]),
+                       std::llround(from_rank[r + 1]),
+                       std::llround(from_rank[r + 2])},
+                      {from_rank[r + 3],
+                       from_rank[r + 4],
+                       from_rank[r + 5],
+                       from_rank[r + 6]});
       flaw_scale.assign(system.n_local_points(), 0.);
       for (unsigned int q = 0; q < system.n_local_points(); ++q)
         {
@@ -545,18 +536,17 @@ namespace meshfrac
       for (unsigned int k = 0; k < broken.size(); ++k)
         {
           const unsigned int i = broken[k].owned, j = broken[k].partner;
-          const Point<3>     middle =
-            particles.position(i) +
-            0.5 * (particles.position(j) - particles.position(i));
-          unsigned int nearest = first_new_facet;
+          const Tensor<1, 3> xi = particles.position(j) - particles.position(i);
+          const Point<3>     middle  = particles.position(i) + 0.5 * xi;
+          unsigned int       nearest = first_new_facet;
           for (unsigned int f = first_new_facet + 1; f < all_facets.size(); ++f)
             if (middle.distance_square(all_facets[f].centre) <
                 middle.distance_square(all_facets[nearest].centre))
               nearest = f;
           const Tensor<1, 3> &normal = all_facets[nearest].normal;
-          const Tensor<1, 3> xi = particles.position(j) - particles.position(i);
-          const double       moment = bond_network.crossing_moment(i, normal);
-          shares[k].area   = moment > 0 ? particle_volumes[i] / moment : 0;
+          const double        moment = bond_network.crossing_moment(i, normal);
+          shares[k].area =
+            moment > 0 ? particle_masses[i] / density / moment : 0;
           shares[k].cosine = std::abs(xi * normal) / xi.norm();
           const Key key{particles.global_index(i), particles.global_index(j)};
           end_area[key] = shares[k].area;

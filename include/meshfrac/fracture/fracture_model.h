@@ -275,8 +275,9 @@ namespace meshfrac
       /// The cohesive forces of broken bonds (with a Fracture energy).
       std::optional<CohesiveBonds> cohesion;
       std::vector<double>          particle_masses;
-      /// Volumes of the owned particles, mass / density [m^3].
-      std::vector<double>     particle_volumes;
+      /// The density the lumped masses imply: their sum over the volume
+      /// (a particle's volume is its mass over it) [kg/m^3].
+      double                  density = 0;
       std::vector<CrackFacet> all_facets;
       /// The facet centres, for shielded().
       dealii::RTree<std::pair<dealii::Point<3>, unsigned int>> facet_tree;
