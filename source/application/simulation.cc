@@ -8,19 +8,18 @@
 #include <iostream>
 #include <meshfrac/application/simulation.h>
 #include <meshfrac/core/input_error.h>
-#include <meshfrac/core/json_summary.h>
 #include <meshfrac/core/mpi_tools.h>
 #include <meshfrac/core/output_directory.h>
 #include <meshfrac/core/parameter_file.h>
 #include <meshfrac/drivers/efg_explicit_dynamics.h>
+#include <meshfrac/drivers/efg_static.h>
 #include <meshfrac/drivers/shell_explicit_dynamics.h>
-#include <meshfrac/efg_solid/efg_static_solver.h>
+#include <meshfrac/drivers/shell_static.h>
 #include <meshfrac/geometry/background_mesh.h>
 #include <meshfrac/geometry/boundary_ids.h>
 #include <meshfrac/geometry/notched_tube_mesher.h>
 #include <meshfrac/geometry/tube_closed_form.h>
 #include <meshfrac/postprocess/mesh_output.h>
-#include <meshfrac/shell/shell_static_solver.h>
 
 namespace meshfrac
 {
@@ -95,38 +94,55 @@ namespace meshfrac
   Simulation::run()
   {
     using namespace dealii;
-    const MPI_Comm     comm = MPI_COMM_WORLD;
-    ConditionalOStream pout(std::cout,
-                            Utilities::MPI::this_mpi_process(comm) == 0);
-    Timer              timer(comm, true);
+    const MPI_Comm comm = MPI_COMM_WORLD;
+    Timer          timer(comm, true);
 
     check_availability();
 
     const std::filesystem::path directory(parameters.output_directory);
-    const std::string           msh_file = (directory / "tube.msh").string();
     run_on_root(comm, [&]() { prepare_output_directory(directory, prm); });
-    const bool static_analysis =
-      parameters.solver.analysis == SolverParameters::Analysis::static_linear;
+    Postprocess::RunSummary summary;
     if (parameters.solver.method == SolverParameters::Method::mindlin_shell &&
         !parameters.solver.mesh_only())
-      {
-        JsonSummary summary;
-        if (static_analysis)
-          Shell::run_shell_static(parameters,
-                                  directory.string(),
-                                  summary,
-                                  std::cout);
-        else
-          Drivers::run_shell_explicit_dynamics(parameters,
-                                               directory.string(),
-                                               summary,
-                                               std::cout);
-        summary.set("total_wall_time_s", timer.wall_time());
-        run_on_root(comm, [&]() {
-          summary.write((directory / "summary.json").string());
-        });
-        return;
-      }
+      run_shell(summary);
+    else
+      run_efg(summary);
+    summary.total_wall_time_s = timer.wall_time();
+    if (!summary.wall_time_s)
+      summary.wall_time_s = summary.total_wall_time_s;
+    run_on_root(comm, [&]() {
+      summary.write((directory / "summary.json").string());
+    });
+  }
+
+
+
+  void
+  Simulation::run_shell(Postprocess::RunSummary &summary) const
+  {
+    if (parameters.solver.analysis == SolverParameters::Analysis::static_linear)
+      Drivers::run_shell_static(parameters,
+                                parameters.output_directory,
+                                summary,
+                                std::cout);
+    else
+      Drivers::run_shell_explicit_dynamics(parameters,
+                                           parameters.output_directory,
+                                           summary,
+                                           std::cout);
+  }
+
+
+
+  void
+  Simulation::run_efg(Postprocess::RunSummary &summary) const
+  {
+    using namespace dealii;
+    const MPI_Comm     comm = MPI_COMM_WORLD;
+    ConditionalOStream pout(std::cout,
+                            Utilities::MPI::this_mpi_process(comm) == 0);
+    const std::string &directory = parameters.output_directory;
+    const std::string  msh_file  = directory + "/tube.msh";
     run_on_root(comm, [&]() {
       Geometry::write_notched_tube_mesh(parameters.geometry, msh_file);
     });
@@ -136,54 +152,49 @@ namespace meshfrac
     Geometry::refine_near_notch(parameters.geometry, triangulation);
     const Geometry::MeshMeasures measures =
       Geometry::measure_mesh(triangulation);
-    Postprocess::write_background_mesh(triangulation, directory.string());
+    Postprocess::write_background_mesh(triangulation, directory);
 
     const double exact_volume =
       Geometry::exact_material_volume(parameters.geometry);
-    std::vector<std::pair<std::string, double>> areas;
-    for (const auto &[id, area] : measures.boundary_areas)
-      areas.emplace_back(Geometry::BoundaryIds::name(id), area);
-
     pout << "meshfrac: background mesh: " << measures.n_cells << " hexahedra, "
          << "material volume " << std::setprecision(8)
          << measures.material_volume << " m^3 (exact " << exact_volume
          << ", relative difference " << std::setprecision(3)
          << (measures.material_volume - exact_volume) / exact_volume << ")\n";
+    summary.exact_material_volume = exact_volume;
 
-    if (!parameters.solver.mesh_only())
+    if (parameters.solver.mesh_only())
       {
-        // Method = EFG (check_availability).
-        JsonSummary summary;
-        if (static_analysis)
-          EFGSolid::run_efg_static(
-            parameters, triangulation, directory.string(), summary, std::cout);
-        else
-          Drivers::run_efg_explicit_dynamics(
-            parameters, triangulation, directory.string(), summary, std::cout);
-        summary.set("exact_material_volume", exact_volume);
-        summary.set("total_wall_time_s", timer.wall_time());
-        run_on_root(comm, [&]() {
-          summary.write((directory / "summary.json").string());
-        });
-        return;
+        pout << "meshfrac: End time = 0: mesh written to " << directory
+             << "/\n";
+        summary_of_mesh(measures, summary);
       }
+    else if (parameters.solver.analysis ==
+             SolverParameters::Analysis::static_linear)
+      Drivers::run_efg_static(
+        parameters, triangulation, directory, summary, std::cout);
+    else
+      Drivers::run_efg_explicit_dynamics(
+        parameters, triangulation, directory, summary, std::cout);
+  }
 
-    pout << "meshfrac: End time = 0: mesh written to " << directory.string()
-         << "/\n";
 
-    JsonSummary summary;
-    summary.set("analysis", "mesh only");
-    summary.set("n_mpi_ranks", Utilities::MPI::n_mpi_processes(comm));
-    summary.set("n_cells", static_cast<std::int64_t>(measures.n_cells));
-    summary.set("material_volume", measures.material_volume);
-    summary.set("exact_material_volume", exact_volume);
-    summary.set("boundary_areas", areas);
-    summary.set("min_cell_diameter", measures.min_cell_diameter);
-    summary.set("max_cell_diameter", measures.max_cell_diameter);
-    summary.set("steps", static_cast<std::int64_t>(0));
-    summary.set("wall_time_s", timer.wall_time());
-    run_on_root(comm, [&]() {
-      summary.write((directory / "summary.json").string());
-    });
+
+  void
+  Simulation::summary_of_mesh(const Geometry::MeshMeasures &measures,
+                              Postprocess::RunSummary      &summary)
+  {
+    std::vector<std::pair<std::string, double>> areas;
+    for (const auto &[id, area] : measures.boundary_areas)
+      areas.emplace_back(Geometry::BoundaryIds::name(id), area);
+    summary.analysis = "mesh only";
+    summary.n_mpi_ranks =
+      dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD);
+    summary.n_cells         = measures.n_cells;
+    summary.material_volume = measures.material_volume;
+    summary.steps           = 0;
+    summary.solver_keys.set("boundary_areas", areas);
+    summary.solver_keys.set("min_cell_diameter", measures.min_cell_diameter);
+    summary.solver_keys.set("max_cell_diameter", measures.max_cell_diameter);
   }
 } // namespace meshfrac

@@ -53,6 +53,15 @@ namespace meshfrac
 
 
   void
+  JsonSummary::append(const JsonSummary &other)
+  {
+    for (const auto &[key, json_value] : other.entries)
+      set_raw(key, json_value);
+  }
+
+
+
+  void
   JsonSummary::set(const std::string &key, const double value)
   {
     set_raw(key, number(value));

@@ -1,20 +1,18 @@
 #include <cmath>
 #include <deal.II/base/mpi.h>
-#include <deal.II/base/timer.h>
 #include <iomanip>
 #include <memory>
 #include <meshfrac/drivers/efg_explicit_dynamics.h>
 #include <meshfrac/efg/visibility.h>
 #include <meshfrac/efg_solid/efg_explicit_system.h>
+#include <meshfrac/efg_solid/efg_gauge_probes.h>
 #include <meshfrac/fracture/crack_statistics.h>
 #include <meshfrac/fracture/fracture_model.h>
-#include <meshfrac/geometry/gauge_location.h>
 #include <meshfrac/loading/radial_velocity.h>
 #include <meshfrac/postprocess/crack_output.h>
 #include <meshfrac/postprocess/patch_series.h>
-#include <meshfrac/time_integration/central_difference.h>
+#include <meshfrac/postprocess/strain_gauges.h>
 #include <meshfrac/time_integration/explicit_loop.h>
-#include <stdexcept>
 
 namespace meshfrac
 {
@@ -26,99 +24,6 @@ namespace meshfrac
 
     namespace
     {
-      /**
-       * The strain gauges: the mid-wall points, the rank owning the cell of
-       * each (the lowest rank whose locally owned cell contains it) and, on
-       * that rank, a shape table with one group per owned gauge.
-       */
-      class Gauges
-      {
-      public:
-        Gauges(const Parameters                              &parameters,
-               const parallel::distributed::Triangulation<3> &tria,
-               const EFGExplicitSystem                       &system,
-               const EFG::Visibility<3>                      *visibility)
-          : system(system)
-          , comm(tria.get_communicator())
-        {
-          const auto           &geometry = parameters.geometry;
-          const unsigned int    rank = Utilities::MPI::this_mpi_process(comm);
-          std::vector<Point<3>> owned_points;
-          for (const auto &gauge : parameters.output.gauge_points)
-            {
-              const auto [p, hoop] =
-                Geometry::gauge_location(geometry,
-                                         gauge.axial_position,
-                                         gauge.angle_degrees);
-              hoop_directions.push_back(hoop);
-              bool found = false;
-              for (const auto &cell : tria.active_cell_iterators())
-                if (cell->is_locally_owned() && cell->point_inside(p))
-                  {
-                    found = true;
-                    break;
-                  }
-              const unsigned int owner = Utilities::MPI::min(
-                found ? rank : numbers::invalid_unsigned_int, comm);
-              if (owner == numbers::invalid_unsigned_int)
-                throw std::runtime_error("Output/Gauge points: gauge '" +
-                                         gauge.name +
-                                         "' lies in no cell of the mesh");
-              group.push_back(numbers::invalid_unsigned_int);
-              if (owner == rank)
-                {
-                  group.back() = owned_points.size();
-                  owned_points.push_back(p);
-                }
-            }
-          table.reinit_points(owned_points);
-          table.compute(system.neighbour_search(),
-                        visibility,
-                        parameters.efg.conditioning_threshold);
-        }
-
-        /// The hoop strains of all gauges (same on all ranks). Collective.
-        std::vector<double>
-        hoop_strains(const DistributedVector &ghosted_displacement) const
-        {
-          std::vector<double> strain(group.size(), 0.);
-          for (unsigned int k = 0; k < group.size(); ++k)
-            if (group[k] != numbers::invalid_unsigned_int)
-              {
-                Tensor<1, 3> u;
-                Tensor<2, 3> grad;
-                system.evaluate(
-                  table, group[k], ghosted_displacement, u, &grad);
-                const Tensor<2, 3> F = unit_symmetric_tensor<3>() + grad;
-                strain[k] = std::log((F * hoop_directions[k]).norm());
-              }
-          std::vector<double> total(strain.size());
-          MPI_Allreduce(strain.data(),
-                        total.data(),
-                        strain.size(),
-                        MPI_DOUBLE,
-                        MPI_SUM,
-                        comm);
-          return total;
-        }
-
-        /// The shape table of the gauges owned here (for crack updates).
-        EFG::ShapeTable<3> &
-        shape_table()
-        {
-          return table;
-        }
-
-      private:
-        const EFGExplicitSystem  &system;
-        const MPI_Comm            comm;
-        std::vector<unsigned int> group;
-        std::vector<Tensor<1, 3>> hoop_directions;
-        EFG::ShapeTable<3>        table;
-      };
-
-
-
       /// The particle point clouds of solution.pvd.
       class SolutionOutput
       {
@@ -187,6 +92,267 @@ namespace meshfrac
         EFG::ShapeTable<3>                             table;
         DistributedVector                              ghosted_velocity;
       };
+
+
+
+      /**
+       * The fracture model of a run (Fracture/Enable) and what it records:
+       * the crack columns of statistics.csv, the largest values of the
+       * criterion's fields at the output times, crack.pvd and the fracture
+       * keys of the summary. Without fracture the columns are zero.
+       */
+      class FractureRecord
+      {
+      public:
+        /// The columns that the EFG run adds to statistics.csv.
+        static const std::vector<std::string> &
+        column_names()
+        {
+          static const std::vector<std::string> names = {"crack_facets",
+                                                         "crack_area",
+                                                         "crack_upstream",
+                                                         "crack_downstream",
+                                                         "crack_angle",
+                                                         "fracture_energy"};
+          return names;
+        }
+
+        /// Set up the fracture of @p system (if enabled), its cracks cutting
+        /// @p obstacles and the shape tables of @p gauges and @p solution.
+        FractureRecord(const Parameters                 &parameters,
+                       EFGExplicitSystem                &system,
+                       EFG::Visibility<3>               &obstacles,
+                       EFGSolid::ExplicitGaugeProbe     &gauges,
+                       SolutionOutput                   &solution,
+                       const std::string                &directory,
+                       std::ostream                     &out)
+          : system(system)
+          , out(out)
+          , root(Utilities::MPI::this_mpi_process(
+                   system.particles().get_communicator()) == 0)
+          , crack_output(directory, system.particles().get_communicator())
+        {
+          const auto &geometry = parameters.geometry;
+          notch_start =
+            geometry.has_notch() ? geometry.notch_start() :
+                                   0.5 * geometry.tube_length;
+          notch_end =
+            geometry.has_notch() ? geometry.notch_end() :
+                                   0.5 * geometry.tube_length;
+          if (!parameters.fracture.enable)
+            return;
+          model = std::make_unique<Fracture::FractureModel>(
+            parameters.fracture,
+            parameters.material.yield_stress,
+            system,
+            obstacles);
+          model->attach(gauges.shape_table());
+          model->attach(solution.shape_table());
+          if (root)
+            {
+              out << "meshfrac: fracture: " << model->bonds().n_bonds()
+                  << " bonds";
+              if (parameters.fracture.uses_stress())
+                out << ", critical stress " << model->critical_stress()
+                    << " Pa";
+              if (parameters.fracture.uses_plastic_strain())
+                out << ", critical plastic strain "
+                    << parameters.fracture.critical_plastic_strain;
+              out << '\n';
+            }
+        }
+
+        /// Evaluate the criterion after a step; report the first failure.
+        /// Collective.
+        void
+        after_step(const CentralDifference::StepInfo &info)
+        {
+          if (!model)
+            return;
+          const bool first = model->facets().empty();
+          if (model->evaluate(info.step, info.time) > 0 && first && root)
+            {
+              const auto &facet = model->facets().front();
+              out << "meshfrac: fracture: first failure at t = " << info.time
+                  << " s, step " << info.step << ", x = " << facet.centre[0]
+                  << " m, angle "
+                  << std::atan2(facet.centre[2], facet.centre[1]) * 180 / M_PI
+                  << " deg, radius "
+                  << std::hypot(facet.centre[1], facet.centre[2]) << " m\n";
+            }
+        }
+
+        /// The fracture columns of a statistics row. Collective.
+        SolverColumns
+        columns()
+        {
+          SolverColumns columns;
+          columns.values.assign(column_names().size(), 0.);
+          if (!model)
+            return columns;
+          broken_bonds = model->bonds().n_broken_bonds();
+          fragments    = model->n_fragments();
+          crack        = Fracture::CrackStatistics::measure(model->facets(),
+                                                     notch_start,
+                                                     notch_end);
+          columns.broken_bonds = broken_bonds;
+          columns.fragments    = fragments;
+          columns.values       = {double(model->facets().size()),
+                                  crack.area,
+                                  crack.upstream,
+                                  crack.downstream,
+                                  crack.angle_degrees,
+                                  model->dissipated_energy()};
+          return columns;
+        }
+
+        /// The damage of the owned particles (broken over initial bonds).
+        std::vector<double>
+        damage() const
+        {
+          return model ? model->bonds().damage() :
+                         std::vector<double>(
+                           system.particles().n_locally_owned(), 0.);
+        }
+
+        /// At a solution output: the peaks so far and crack.pvd.
+        /// Collective.
+        void
+        write_output(const double time)
+        {
+          if (!model)
+            return;
+          const auto now = model->peaks();
+          peaks.quadrature_stress =
+            std::max(peaks.quadrature_stress, now.quadrature_stress);
+          peaks.smoothed_stress =
+            std::max(peaks.smoothed_stress, now.smoothed_stress);
+          peaks.plastic_strain =
+            std::max(peaks.plastic_strain, now.plastic_strain);
+          const auto [facets, displacements] = model->owned_facets();
+          crack_output.write(time, facets, displacements);
+        }
+
+        /// The fracture keys of the summary (the last statistics row's
+        /// counts). Collective.
+        void
+        summarise(Postprocess::RunSummary &summary) const
+        {
+          summary.broken_bonds = broken_bonds;
+          summary.fragments    = fragments;
+          if (!model)
+            return;
+          summary.n_bonds = model->bonds().n_bonds();
+          auto &keys      = summary.solver_keys;
+          keys.set("crack_facets",
+                   static_cast<std::int64_t>(model->facets().size()));
+          keys.set("crack_area", crack.area);
+          keys.set("crack_upstream", crack.upstream);
+          keys.set("crack_downstream", crack.downstream);
+          keys.set("crack_angle", crack.angle_degrees);
+          keys.set("fracture_energy", model->dissipated_energy());
+          keys.set("peak_quadrature_principal_stress",
+                   peaks.quadrature_stress);
+          keys.set("peak_smoothed_principal_stress", peaks.smoothed_stress);
+          keys.set("peak_equivalent_plastic_strain", peaks.plastic_strain);
+          if (!model->facets().empty())
+            {
+              const auto &facet = model->facets().front();
+              keys.set("first_failure_time", facet.time);
+              keys.set("first_failure_x", facet.centre[0]);
+              keys.set("first_failure_angle",
+                       std::atan2(facet.centre[2], facet.centre[1]) * 180 /
+                         M_PI);
+            }
+        }
+
+        std::int64_t
+        n_broken_bonds() const
+        {
+          return broken_bonds;
+        }
+
+        unsigned int
+        n_fragments() const
+        {
+          return fragments;
+        }
+
+      private:
+        const EFGExplicitSystem                 &system;
+        std::ostream                            &out;
+        const bool                               root;
+        double                                   notch_start = 0, notch_end = 0;
+        std::unique_ptr<Fracture::FractureModel> model;
+        Postprocess::CrackOutput                 crack_output;
+        std::int64_t                             broken_bonds = 0;
+        unsigned int                             fragments    = 1;
+        Fracture::CrackStatistics                crack;
+        /// The largest values of the criterion's fields at the solution
+        /// output times (how close the run came to failure; at the output
+        /// times, as the smoothed stress costs a projection).
+        Fracture::FractureModel::Peaks peaks;
+      };
+
+
+
+      /// The obstacles of the visibility criterion: the notch slot (if
+      /// EFG/Visibility is on); the fracture model adds its crack facets.
+      EFG::Visibility<3>
+      initial_obstacles(const Parameters &parameters)
+      {
+        EFG::Visibility<3> obstacles;
+        if (parameters.efg.visibility)
+          EFG::add_notch_slot(parameters.geometry, obstacles);
+        return obstacles;
+      }
+
+
+
+      /// The EFG system of the run's parameters on @p triangulation.
+      std::unique_ptr<EFGExplicitSystem>
+      create_system(const Parameters                              &parameters,
+                    const parallel::distributed::Triangulation<3> &triangulation,
+                    const EFG::Visibility<3>                      &obstacles)
+      {
+        const auto &geometry = parameters.geometry;
+        auto        system   = std::make_unique<EFGExplicitSystem>(
+          triangulation,
+          parameters.efg,
+          &obstacles,
+          Material::create_material_model(parameters.material),
+          Loading::create_pressure_history(parameters.loading,
+                                           geometry.tube_length,
+                                           parameters.solver.end_time),
+          parameters.boundary_conditions.fixed_ends(),
+          geometry.tube_length);
+        if (const double v0 = parameters.loading.initial_radial_velocity;
+            v0 != 0)
+          system->set_initial_velocity([v0](const Point<3> &x) {
+            return Loading::radial_velocity(v0, x);
+          });
+        return system;
+      }
+
+
+
+      /// The terminal line that describes @p system.
+      void
+      report_system(const EFGExplicitSystem &system, std::ostream &out)
+      {
+        const auto n_particles = system.particles().n_global();
+        const auto n_points    = system.n_quadrature_points();
+        const auto n_fixed     = system.n_constrained_particles();
+        const double stable    = system.stable_time_step();
+        if (Utilities::MPI::this_mpi_process(
+              system.particles().get_communicator()) == 0)
+          out << "meshfrac: EFG: " << n_particles << " particles, " << n_points
+              << " quadrature points (" << std::setprecision(3)
+              << double(n_points) / n_particles << " per particle, "
+              << system.bytes_per_point() << " bytes of shape data each), "
+              << n_fixed << " axially constrained particles, stable step "
+              << stable << " s\n";
+      }
     } // namespace
 
 
@@ -196,197 +362,73 @@ namespace meshfrac
       const Parameters                              &parameters,
       const parallel::distributed::Triangulation<3> &triangulation,
       const std::string                             &directory,
-      JsonSummary                                   &summary,
+      Postprocess::RunSummary                       &summary,
       std::ostream                                  &out)
     {
-      const MPI_Comm comm     = triangulation.get_communicator();
-      const bool     root     = Utilities::MPI::this_mpi_process(comm) == 0;
-      const auto    &geometry = parameters.geometry;
-      const double   end_time = parameters.solver.end_time;
+      const MPI_Comm comm = triangulation.get_communicator();
+      const bool     root = Utilities::MPI::this_mpi_process(comm) == 0;
 
-      // The obstacles of the visibility criterion: the notch slot (if
-      // EFG/Visibility is on) and the crack facets of the fracture model.
-      EFG::Visibility<3> obstacles;
-      if (parameters.efg.visibility)
-        EFG::add_notch_slot(geometry, obstacles);
-
-      EFGExplicitSystem system(
-        triangulation,
-        parameters.efg,
-        &obstacles,
-        Material::create_material_model(parameters.material),
-        Loading::create_pressure_history(parameters.loading,
-                                         geometry.tube_length,
-                                         end_time),
-        parameters.boundary_conditions.fixed_ends(),
-        geometry.tube_length);
-      if (const double v0 = parameters.loading.initial_radial_velocity; v0 != 0)
-        system.set_initial_velocity(
-          [v0](const Point<3> &x) { return Loading::radial_velocity(v0, x); });
+      EFG::Visibility<3> obstacles = initial_obstacles(parameters);
+      const std::unique_ptr<EFGExplicitSystem> system_pointer =
+        create_system(parameters, triangulation, obstacles);
+      EFGExplicitSystem &system = *system_pointer;
+      report_system(system, out);
       const auto   n_particles = system.particles().n_global();
-      const auto   n_points    = system.n_quadrature_points();
       const double volume      = system.material_volume();
-      const double stable      = system.stable_time_step();
-      const auto   n_fixed     = system.n_constrained_particles();
-      if (root)
-        out << "meshfrac: EFG: " << n_particles << " particles, " << n_points
-            << " quadrature points (" << std::setprecision(3)
-            << double(n_points) / n_particles << " per particle, "
-            << system.bytes_per_point() << " bytes of shape data each), "
-            << n_fixed << " axially constrained particles, stable step "
-            << stable << " s\n";
 
-      Gauges         gauges(parameters, triangulation, system, &obstacles);
-      SolutionOutput solution(system,
+      EFGSolid::ExplicitGaugeProbe probe(
+        triangulation, system, &obstacles, parameters.efg.conditioning_threshold);
+      const Postprocess::StrainGauges gauges(parameters.geometry,
+                                             parameters.output.gauge_points,
+                                             probe,
+                                             comm);
+      SolutionOutput                  solution(system,
                               &obstacles,
                               parameters.efg.conditioning_threshold,
                               directory);
-
-      std::unique_ptr<Fracture::FractureModel> fracture;
-      if (parameters.fracture.enable)
-        {
-          fracture = std::make_unique<Fracture::FractureModel>(
-            parameters.fracture,
-            parameters.material.yield_stress,
-            system,
-            obstacles);
-          fracture->attach(gauges.shape_table());
-          fracture->attach(solution.shape_table());
-          const auto n_bonds = fracture->bonds().n_bonds();
-          if (root)
-            {
-              out << "meshfrac: fracture: " << n_bonds << " bonds";
-              if (parameters.fracture.uses_stress())
-                out << ", critical stress " << fracture->critical_stress()
-                    << " Pa";
-              if (parameters.fracture.uses_plastic_strain())
-                out << ", critical plastic strain "
-                    << parameters.fracture.critical_plastic_strain;
-              out << '\n';
-            }
-          summary.set("n_bonds", static_cast<std::int64_t>(n_bonds));
-        }
-      Postprocess::CrackOutput crack_output(directory, comm);
-      const double             notch_start = geometry.has_notch() ?
-                                               geometry.notch_start() :
-                                               0.5 * geometry.tube_length;
-      const double             notch_end   = geometry.has_notch() ?
-                                               geometry.notch_end() :
-                                               0.5 * geometry.tube_length;
-
-      std::uint64_t             broken_bonds = 0;
-      unsigned int              fragments    = 1;
-      Fracture::CrackStatistics crack;
-      // The largest values of the criterion's fields at the solution
-      // output times, for the summary (how close the run came to failure;
-      // at the output times, as the smoothed stress costs a projection).
-      Fracture::FractureModel::Peaks peaks;
+      FractureRecord                  fracture(
+        parameters, system, obstacles, probe, solution, directory, out);
 
       ExplicitLoopHooks hooks;
       hooks.after_step = [&](const CentralDifference::StepInfo &info) {
-        if (!fracture)
-          return;
-        const bool first = fracture->facets().empty();
-        if (fracture->evaluate(info.step, info.time) > 0 && first && root)
-          {
-            const auto &facet = fracture->facets().front();
-            out << "meshfrac: fracture: first failure at t = " << info.time
-                << " s, step " << info.step << ", x = " << facet.centre[0]
-                << " m, angle "
-                << std::atan2(facet.centre[2], facet.centre[1]) * 180 / M_PI
-                << " deg, radius "
-                << std::hypot(facet.centre[1], facet.centre[2]) << " m\n";
-          }
+        fracture.after_step(info);
       };
-      hooks.fracture_columns = [&]() {
-        FractureColumns columns;
-        if (!fracture)
-          return columns;
-        broken_bonds = fracture->bonds().n_broken_bonds();
-        fragments    = fracture->n_fragments();
-        crack        = Fracture::CrackStatistics::measure(fracture->facets(),
-                                                   notch_start,
-                                                   notch_end);
-        columns.broken_bonds     = broken_bonds;
-        columns.fragments        = fragments;
-        columns.crack_facets     = fracture->facets().size();
-        columns.crack_area       = crack.area;
-        columns.crack_upstream   = crack.upstream;
-        columns.crack_downstream = crack.downstream;
-        columns.crack_angle      = crack.angle_degrees;
-        columns.fracture_energy  = fracture->dissipated_energy();
-        return columns;
-      };
-      hooks.gauge_strains = [&]() {
-        return gauges.hoop_strains(system.ghosted_displacement());
-      };
-      hooks.write_output = [&](const double             time,
+      hooks.column_names   = FractureRecord::column_names();
+      hooks.solver_columns = [&]() { return fracture.columns(); };
+      hooks.gauges         = &gauges;
+      hooks.write_output   = [&](const double             time,
                                const DistributedVector &velocity) {
-        solution.write(time,
-                       velocity,
-                       fracture ? fracture->bonds().damage() :
-                                  std::vector<double>(
-                                    system.particles().n_locally_owned(), 0.));
-        if (fracture)
-          {
-            const auto now = fracture->peaks();
-            peaks.quadrature_stress =
-              std::max(peaks.quadrature_stress, now.quadrature_stress);
-            peaks.smoothed_stress =
-              std::max(peaks.smoothed_stress, now.smoothed_stress);
-            peaks.plastic_strain =
-              std::max(peaks.plastic_strain, now.plastic_strain);
-            const auto [facets, displacements] = fracture->owned_facets();
-            crack_output.write(time, facets, displacements);
-          }
+        solution.write(time, velocity, fracture.damage());
+        fracture.write_output(time);
       };
       const ExplicitLoopResult result =
-        run_explicit_loop(system, parameters, directory, hooks, out);
-      const double wall  = result.wall_time;
-      const auto   steps = result.steps;
+        run_explicit_loop(system,
+                          {parameters.solver.end_time,
+                           parameters.explicit_dynamics},
+                          directory,
+                          hooks,
+                          out);
 
       add_explicit_summary(summary, result, double(n_particles));
-      summary.set("n_particles", static_cast<std::int64_t>(n_particles));
-      summary.set("n_quadrature_points", static_cast<std::int64_t>(n_points));
-      summary.set("n_cells",
-                  static_cast<std::int64_t>(
-                    triangulation.n_global_active_cells()));
-      summary.set("material_volume", volume);
-      summary.set("broken_bonds", static_cast<std::int64_t>(broken_bonds));
-      summary.set("fragments", static_cast<std::int64_t>(fragments));
-      if (fracture)
-        {
-          summary.set("crack_facets",
-                      static_cast<std::int64_t>(fracture->facets().size()));
-          summary.set("crack_area", crack.area);
-          summary.set("crack_upstream", crack.upstream);
-          summary.set("crack_downstream", crack.downstream);
-          summary.set("crack_angle", crack.angle_degrees);
-          summary.set("fracture_energy", fracture->dissipated_energy());
-          summary.set("peak_quadrature_principal_stress",
-                      peaks.quadrature_stress);
-          summary.set("peak_smoothed_principal_stress", peaks.smoothed_stress);
-          summary.set("peak_equivalent_plastic_strain", peaks.plastic_strain);
-          if (!fracture->facets().empty())
-            {
-              const auto &facet = fracture->facets().front();
-              summary.set("first_failure_time", facet.time);
-              summary.set("first_failure_x", facet.centre[0]);
-              summary.set("first_failure_angle",
-                          std::atan2(facet.centre[2], facet.centre[1]) * 180 /
-                            M_PI);
-            }
-        }
-      summary.set("time_internal_force_s",
-                  Utilities::MPI::max(system.internal_force_time(), comm));
-      summary.set("time_material_update_s",
-                  Utilities::MPI::max(system.material_update_time(), comm));
+      summary.n_particles         = n_particles;
+      summary.n_quadrature_points = system.n_quadrature_points();
+      summary.n_cells             = triangulation.n_global_active_cells();
+      summary.material_volume     = volume;
+      fracture.summarise(summary);
+      summary.solver_keys.set(
+        "time_internal_force_s",
+        Utilities::MPI::max(system.internal_force_time(), comm));
+      summary.solver_keys.set(
+        "time_material_update_s",
+        Utilities::MPI::max(system.material_update_time(), comm));
       if (root)
-        out << "meshfrac: " << steps << " steps in " << std::setprecision(4)
-            << wall << " s: " << double(n_particles) * steps / wall
+        out << "meshfrac: " << result.steps << " steps in "
+            << std::setprecision(4) << result.wall_time << " s: "
+            << double(n_particles) * result.steps / result.wall_time
             << " particle-steps/s, energy error "
-            << result.energy.relative_error() << ", " << broken_bonds
-            << " broken bonds, " << fragments << " fragments\n";
+            << result.energy.relative_error() << ", "
+            << fracture.n_broken_bonds() << " broken bonds, "
+            << fracture.n_fragments() << " fragments\n";
     }
   } // namespace Drivers
 } // namespace meshfrac

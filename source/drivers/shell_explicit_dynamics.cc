@@ -3,12 +3,13 @@
 #include <deal.II/distributed/shared_tria.h>
 #include <iomanip>
 #include <meshfrac/drivers/shell_explicit_dynamics.h>
-#include <meshfrac/geometry/gauge_location.h>
+#include <meshfrac/postprocess/strain_gauges.h>
+#include <meshfrac/shell/shell_gauge_probes.h>
 #include <meshfrac/loading/pressure_history.h>
 #include <meshfrac/loading/radial_velocity.h>
 #include <meshfrac/shell/mid_surface_locator.h>
 #include <meshfrac/shell/shell_explicit_system.h>
-#include <meshfrac/shell/shell_static_solver.h>
+#include <meshfrac/shell/tube_shell.h>
 #include <meshfrac/shell/solution_series.h>
 #include <meshfrac/time_integration/central_difference.h>
 #include <meshfrac/time_integration/explicit_loop.h>
@@ -21,67 +22,14 @@ namespace meshfrac
     using namespace TimeIntegration;
     using namespace Shell;
 
-    namespace
-    {
-      /// The strain gauges on the shell's mid-surface.
-      class ShellGauges
-      {
-      public:
-        ShellGauges(const Parameters          &parameters,
-                    const ShellExplicitSystem &system)
-          : system(system)
-        {
-          for (const auto &gauge : parameters.output.gauge_points)
-            {
-              const auto [point, hoop] =
-                Geometry::gauge_location(parameters.geometry,
-                                         gauge.axial_position,
-                                         gauge.angle_degrees);
-              const auto [cell, rs] =
-                Shell::locate_on_mid_surface(system.model(), point);
-              locations.push_back({cell, rs, hoop});
-            }
-        }
-
-        /// The hoop strains of all gauges (same on all ranks). Collective.
-        std::vector<double>
-        hoop_strains() const
-        {
-          std::vector<double> strains(locations.size(), 0.);
-          for (unsigned int k = 0; k < locations.size(); ++k)
-            if (const auto &[cell, rs, hoop] = locations[k];
-                cell->is_locally_owned())
-              {
-                const Tensor<2, 3> F =
-                  system.deformation_gradient(cell, rs[0], rs[1], 0);
-                strains[k] = std::log((F * hoop).norm());
-              }
-          Utilities::MPI::sum(
-            strains,
-            system.ghosted_displacement().get_mpi_communicator(),
-            strains);
-          return strains;
-        }
-
-      private:
-        struct Location
-        {
-          ShellExplicitSystem::CellIterator cell;
-          Point<2>                          rs;
-          Tensor<1, 3>                      hoop;
-        };
-        const ShellExplicitSystem &system;
-        std::vector<Location>      locations;
-      };
-    } // namespace
 
 
 
     void
-    run_shell_explicit_dynamics(const Parameters  &parameters,
-                                const std::string &directory,
-                                JsonSummary       &summary,
-                                std::ostream      &out)
+    run_shell_explicit_dynamics(const Parameters        &parameters,
+                                const std::string       &directory,
+                                Postprocess::RunSummary &summary,
+                                std::ostream            &out)
     {
       const MPI_Comm comm     = MPI_COMM_WORLD;
       const bool     root     = Utilities::MPI::this_mpi_process(comm) == 0;
@@ -126,7 +74,7 @@ namespace meshfrac
         system.set_initial_velocity(
           [v0](const Point<3> &x) { return Loading::radial_velocity(v0, x); });
       const double critical_stress =
-        parameters.fracture.critical_stress_factor * material.yield_stress;
+        parameters.fracture.critical_stress(material.yield_stress);
       const auto n_vertices = triangulation.n_used_vertices();
       const auto n_cells    = triangulation.n_active_cells();
       const auto n_points =
@@ -150,7 +98,11 @@ namespace meshfrac
         }
       const double volume = system.material_volume();
 
-      ShellGauges           gauges(parameters, system);
+      Shell::ExplicitGaugeProbe       probe(system);
+      const Postprocess::StrainGauges gauges(geometry,
+                                             parameters.output.gauge_points,
+                                             probe,
+                                             comm);
       Shell::SolutionSeries solution(directory, comm);
       unsigned long long    eroded = 0;
       DistributedVector     ghosted_velocity;
@@ -171,12 +123,12 @@ namespace meshfrac
               << " elements eroded at t = " << info.time << " s, step "
               << info.step << '\n';
       };
-      hooks.fracture_columns = [&]() {
-        FractureColumns columns;
+      hooks.solver_columns = [&]() {
+        SolverColumns columns;
         columns.broken_bonds = eroded;
         return columns;
       };
-      hooks.gauge_strains = [&]() { return gauges.hoop_strains(); };
+      hooks.gauges = &gauges;
       hooks.write_output  = [&](const double             time,
                                const DistributedVector &velocity) {
         ghosted_velocity.copy_locally_owned_data_from(velocity);
@@ -188,21 +140,25 @@ namespace meshfrac
                        system.cell_fields());
       };
       const ExplicitLoopResult result =
-        run_explicit_loop(system, parameters, directory, hooks, out);
+        run_explicit_loop(system,
+                          {end_time, parameters.explicit_dynamics},
+                          directory,
+                          hooks,
+                          out);
 
       const double wall  = result.wall_time;
       const auto   steps = result.steps;
       add_explicit_summary(summary, result, double(n_vertices));
-      summary.set("method", "Mindlin shell");
-      summary.set("n_particles", static_cast<std::int64_t>(n_vertices));
-      summary.set("n_quadrature_points", static_cast<std::int64_t>(n_points));
-      summary.set("n_cells", static_cast<std::int64_t>(n_cells));
-      summary.set("n_dofs",
-                  static_cast<std::int64_t>(system.get_dof_handler().n_dofs()));
-      summary.set("material_volume", volume);
-      summary.set("broken_bonds", static_cast<std::int64_t>(eroded));
-      summary.set("eroded_elements", static_cast<std::int64_t>(eroded));
-      summary.set("fragments", static_cast<std::int64_t>(1));
+      summary.method              = "Mindlin shell";
+      summary.n_particles         = n_vertices;
+      summary.n_quadrature_points = n_points;
+      summary.n_cells             = n_cells;
+      summary.n_dofs              = system.get_dof_handler().n_dofs();
+      summary.material_volume     = volume;
+      summary.broken_bonds        = eroded;
+      summary.fragments           = 1;
+      summary.solver_keys.set("eroded_elements",
+                              static_cast<std::int64_t>(eroded));
       if (root)
         out << "meshfrac: " << steps << " steps in " << std::setprecision(4)
             << wall << " s: " << double(n_vertices) * steps / wall

@@ -1,11 +1,9 @@
 #include <algorithm>
 #include <deal.II/base/index_set.h>
 #include <deal.II/base/mpi.h>
-#include <deal.II/base/timer.h>
 #include <deal.II/distributed/shared_tria.h>
 #include <deal.II/dofs/dof_tools.h>
 #include <deal.II/fe/fe_q.h>
-#include <deal.II/grid/grid_in.h>
 #include <deal.II/grid/grid_tools.h>
 #include <deal.II/lac/dynamic_sparsity_pattern.h>
 #include <deal.II/lac/solver_control.h>
@@ -15,14 +13,8 @@
 #include <deal.II/lac/trilinos_vector.h>
 #include <deal.II/numerics/data_out.h>
 #include <fstream>
-#include <iomanip>
 #include <limits>
-#include <meshfrac/core/mpi_tools.h>
-#include <meshfrac/geometry/gauge_location.h>
-#include <meshfrac/geometry/mid_surface_mesher.h>
-#include <meshfrac/loading/pressure_history.h>
 #include <meshfrac/material/material_point_state.h>
-#include <meshfrac/postprocess/csv_writer.h>
 #include <meshfrac/shell/mid_surface_locator.h>
 #include <meshfrac/shell/nodal_constraints.h>
 #include <meshfrac/shell/shell_dofs.h>
@@ -378,223 +370,6 @@ namespace meshfrac
       Shell::SolutionSeries(directory, triangulation.get_communicator())
         .write(
           time, dof_handler, solution, Vector<double>(solution.size()), fields);
-    }
-  } // namespace Shell
-} // namespace meshfrac
-
-
-
-namespace meshfrac
-{
-  namespace Shell
-  {
-    namespace
-    {
-      /**
-       * The hoop strains ln|F e_theta| on the mid-surface of @p solver's
-       * solution at the Output/Gauge points of @p parameters.
-       */
-      std::vector<double>
-      shell_gauge_hoop_strains(const Parameters        &parameters,
-                               const ShellStaticSolver &solver)
-      {
-        std::vector<double> strains;
-        for (const auto &gauge : parameters.output.gauge_points)
-          {
-            const auto [point, hoop] =
-              Geometry::gauge_location(parameters.geometry,
-                                       gauge.axial_position,
-                                       gauge.angle_degrees);
-            const auto [cell, rs] = solver.locate(point);
-            const Tensor<2, 3> F  = unit_symmetric_tensor<3>() +
-                                   solver.displacement_gradient(cell, rs, 0);
-            strains.push_back(std::log((F * hoop).norm()));
-          }
-        return strains;
-      }
-
-
-
-      /// The hoop direction e_x x (0, y, z) / |(0, y, z)| at @p x.
-      Tensor<1, 3>
-      hoop_direction(const Point<3> &x)
-      {
-        const double r = std::hypot(x[1], x[2]);
-        return Tensor<1, 3>({0., -x[2] / r, x[1] / r});
-      }
-    } // namespace
-
-
-
-    void
-    create_tube_mid_surface(const Geometry::GeometryParameters &geometry,
-                            const std::string                  &msh_file,
-                            Triangulation<2, 3>                &triangulation)
-    {
-      run_on_root(triangulation.get_communicator(), [&]() {
-        Geometry::write_mid_surface_mesh(geometry, msh_file);
-      });
-      GridIn<2, 3> grid_in;
-      grid_in.attach_triangulation(triangulation);
-      grid_in.read_msh(msh_file);
-    }
-
-
-
-    Shell::ShellSection
-    tube_section(const Geometry::GeometryParameters &geometry,
-                 const Material::MaterialParameters &material)
-    {
-      Shell::ShellSection section;
-      section.youngs_modulus = material.youngs_modulus;
-      section.poissons_ratio = material.poissons_ratio;
-      section.thicknesses[Geometry::MidSurfaceIds::wall] =
-        geometry.wall_thickness;
-      section.thicknesses[Geometry::MidSurfaceIds::notch_strip] =
-        geometry.wall_thickness - geometry.notch_depth;
-      return section;
-    }
-
-
-
-    Tensor<1, 3>
-    tube_director(const Point<3> &x)
-    {
-      return Tensor<1, 3>({0., x[1], x[2]});
-    }
-
-
-
-    void
-    add_tube_supports(ShellStaticSolver                  &solver,
-                      const Triangulation<2, 3>          &triangulation,
-                      const Geometry::GeometryParameters &geometry,
-                      const bool                          fixed_ends)
-    {
-      const double length = geometry.tube_length;
-      const auto   at_end = [=](const Point<3> &x, const double end) {
-        return std::abs(x[0] - end) <= 1e-9 * length;
-      };
-      solver.fix_displacement(
-        [=](const Point<3> &x) {
-          return at_end(x, 0) || (fixed_ends && at_end(x, length));
-        },
-        Tensor<1, 3>({1., 0., 0.}));
-      // Fixed ends hold u_x through the thickness (as the EFG's end faces):
-      // no rotation about the hoop direction, which would move the fibre
-      // points axially.
-      if (fixed_ends)
-        solver.fix_rotation(
-          [=](const Point<3> &x) { return at_end(x, 0) || at_end(x, length); },
-          hoop_direction);
-      std::vector<Point<3>> supports;
-      for (const double angle : {0., 2 * M_PI / 3, -2 * M_PI / 3})
-        {
-          Point<3> best;
-          double   distance = std::numeric_limits<double>::max();
-          for (const Point<3> &x : triangulation.get_vertices())
-            {
-              // The angle between the vertex's direction and the target.
-              const double gap = std::abs(
-                std::remainder(std::atan2(x[2], x[1]) - angle, 2 * M_PI));
-              if (at_end(x, 0) && gap < distance)
-                {
-                  best     = x;
-                  distance = gap;
-                }
-            }
-          supports.push_back(best);
-        }
-      solver.fix_displacement(
-        [supports](const Point<3> &x) {
-          return std::find(supports.begin(), supports.end(), x) !=
-                 supports.end();
-        },
-        hoop_direction);
-    }
-
-
-
-    void
-    run_shell_static(const Parameters  &parameters,
-                     const std::string &directory,
-                     JsonSummary       &summary,
-                     std::ostream      &out)
-    {
-      const MPI_Comm comm     = MPI_COMM_WORLD;
-      const bool     root     = Utilities::MPI::this_mpi_process(comm) == 0;
-      const auto    &geometry = parameters.geometry;
-      const auto    &material = parameters.material;
-      const double   time     = parameters.solver.end_time;
-
-      parallel::shared::Triangulation<2, 3> triangulation(comm);
-      create_tube_mid_surface(geometry,
-                              directory + "/mid_surface.msh",
-                              triangulation);
-      ShellStaticSolver solver(triangulation,
-                               tube_section(geometry, material),
-                               tube_director);
-
-      const std::shared_ptr<const Loading::PressureHistory> pressure =
-        Loading::create_pressure_history(parameters.loading,
-                                         geometry.tube_length,
-                                         time);
-      const double load_factor =
-        geometry.inner_radius() /
-        (0.5 * (geometry.inner_radius() + geometry.outer_radius()));
-      solver.add_surface_load(
-        [=](const Point<3> &x, const Tensor<1, 3> &normal) {
-          return pressure->pressure(x[0], time) * load_factor * normal;
-        });
-      add_tube_supports(solver,
-                        triangulation,
-                        geometry,
-                        parameters.boundary_conditions.fixed_ends());
-
-      Timer                   timer(comm, true);
-      const ShellStaticReport report = solver.solve();
-      timer.stop();
-      const double wall = timer.wall_time();
-      if (root)
-        out << "meshfrac: static Mindlin shell: " << report.n_cells
-            << " elements, " << report.n_dofs << " unknowns, " << report.solver
-            << ", relative residual " << std::setprecision(3)
-            << report.relative_residual << ", " << wall << " s\n";
-
-      std::vector<std::string> columns = {"time"};
-      for (const auto &gauge : parameters.output.gauge_points)
-        columns.push_back(gauge.name);
-      std::vector<double>                         row = {time};
-      std::vector<std::pair<std::string, double>> named;
-      for (const double strain : shell_gauge_hoop_strains(parameters, solver))
-        {
-          named.emplace_back(columns[row.size()], strain);
-          row.push_back(strain);
-        }
-      Postprocess::CsvWriter(directory + "/gauges.csv", columns, comm)
-        .add_row(row);
-      solver.write_solution(directory, time, material.initial_temperature);
-
-      summary.set("analysis", "static");
-      summary.set("method", "Mindlin shell");
-      summary.set("n_mpi_ranks", Utilities::MPI::n_mpi_processes(comm));
-      summary.set("n_particles",
-                  static_cast<std::int64_t>(triangulation.n_used_vertices()));
-      summary.set("n_quadrature_points",
-                  static_cast<std::int64_t>(report.n_quadrature_points));
-      summary.set("n_cells", static_cast<std::int64_t>(report.n_cells));
-      summary.set("n_dofs", static_cast<std::int64_t>(report.n_dofs));
-      summary.set("material_volume", report.material_volume);
-      summary.set("solver", report.solver);
-      summary.set("relative_residual", report.relative_residual);
-      summary.set("strain_energy", report.strain_energy);
-      summary.set("gauge_hoop_strains", named);
-      summary.set("steps", static_cast<std::int64_t>(1));
-      summary.set("broken_bonds", static_cast<std::int64_t>(0));
-      summary.set("fragments", static_cast<std::int64_t>(0));
-      summary.set("wall_time_s", wall);
-      summary.set("particle_steps_per_second",
-                  wall > 0 ? triangulation.n_used_vertices() / wall : 0.);
     }
   } // namespace Shell
 } // namespace meshfrac

@@ -11,38 +11,38 @@ namespace meshfrac
     using namespace dealii;
 
     ExplicitLoopResult
-    run_explicit_loop(ExplicitSystem          &system,
-                      const Parameters        &parameters,
-                      const std::string       &directory,
-                      const ExplicitLoopHooks &hooks,
-                      std::ostream            &out)
+    run_explicit_loop(ExplicitSystem             &system,
+                      const ExplicitLoopSettings &settings,
+                      const std::string          &directory,
+                      const ExplicitLoopHooks    &hooks,
+                      std::ostream               &out)
     {
       const MPI_Comm comm     = MPI_COMM_WORLD;
       const bool     root     = Utilities::MPI::this_mpi_process(comm) == 0;
-      const double   end_time = parameters.solver.end_time;
-      const auto    &dynamics = parameters.explicit_dynamics;
+      const double   end_time = settings.end_time;
+      const auto    &dynamics = settings.dynamics;
 
+      std::vector<std::string> columns = {"time",
+                                          "step",
+                                          "dt",
+                                          "kinetic_energy",
+                                          "internal_energy",
+                                          "plastic_work",
+                                          "external_work",
+                                          "broken_bonds",
+                                          "fragments",
+                                          "energy_error"};
+      columns.insert(columns.end(),
+                     hooks.column_names.begin(),
+                     hooks.column_names.end());
       Postprocess::CsvWriter   statistics(directory + "/statistics.csv",
-                                        {"time",
-                                           "step",
-                                           "dt",
-                                           "kinetic_energy",
-                                           "internal_energy",
-                                           "plastic_work",
-                                           "external_work",
-                                           "broken_bonds",
-                                           "fragments",
-                                           "energy_error",
-                                           "crack_facets",
-                                           "crack_area",
-                                           "crack_upstream",
-                                           "crack_downstream",
-                                           "crack_angle",
-                                           "fracture_energy"},
+                                        columns,
                                         comm);
       std::vector<std::string> gauge_columns = {"time"};
-      for (const auto &gauge : parameters.output.gauge_points)
-        gauge_columns.push_back(gauge.name);
+      if (hooks.gauges != nullptr)
+        gauge_columns.insert(gauge_columns.end(),
+                             hooks.gauges->names().begin(),
+                             hooks.gauges->names().end());
       Postprocess::CsvWriter        gauge_file(directory + "/gauges.csv",
                                         gauge_columns,
                                         comm);
@@ -51,11 +51,11 @@ namespace meshfrac
                                              end_time,
                                              dynamics.progress_interval);
 
-      CentralDifference::Settings settings;
-      settings.end_time           = end_time;
-      settings.courant_factor     = dynamics.courant_factor;
-      settings.energy_error_limit = dynamics.energy_error_limit;
-      CentralDifference integrator(system, settings);
+      CentralDifference::Settings integrator_settings;
+      integrator_settings.end_time           = end_time;
+      integrator_settings.courant_factor     = dynamics.courant_factor;
+      integrator_settings.energy_error_limit = dynamics.energy_error_limit;
+      CentralDifference integrator(system, integrator_settings);
 
       double                   next_statistics = 0, next_output = 0;
       double                   last_output_time = -1, last_row_time = -1;
@@ -66,27 +66,26 @@ namespace meshfrac
 
       const auto write_row =
         [&](const double time, const unsigned int step, const double dt) {
-          const FractureColumns f = hooks.fracture_columns();
-          statistics.add_row({time,
-                              double(step),
-                              dt,
-                              energy->kinetic,
-                              energy->internal,
-                              energy->plastic,
-                              energy->external,
-                              f.broken_bonds,
-                              f.fragments,
-                              energy->relative_error(),
-                              f.crack_facets,
-                              f.crack_area,
-                              f.crack_upstream,
-                              f.crack_downstream,
-                              f.crack_angle,
-                              f.fracture_energy});
-          std::vector<double> row = {time};
-          for (const double e : hooks.gauge_strains())
-            row.push_back(e);
-          gauge_file.add_row(row);
+          const SolverColumns solver =
+            hooks.solver_columns ? hooks.solver_columns() : SolverColumns();
+          AssertDimension(solver.values.size(), hooks.column_names.size());
+          std::vector<double> row = {time,
+                                     double(step),
+                                     dt,
+                                     energy->kinetic,
+                                     energy->internal,
+                                     energy->plastic,
+                                     energy->external,
+                                     solver.broken_bonds,
+                                     solver.fragments,
+                                     energy->relative_error()};
+          row.insert(row.end(), solver.values.begin(), solver.values.end());
+          statistics.add_row(row);
+          std::vector<double> gauge_row = {time};
+          if (hooks.gauges != nullptr)
+            for (const double e : hooks.gauges->hoop_strains())
+              gauge_row.push_back(e);
+          gauge_file.add_row(gauge_row);
           last_row_time = time;
         };
       double     output_time  = 0;
@@ -154,25 +153,25 @@ namespace meshfrac
 
 
     void
-    add_explicit_summary(JsonSummary              &summary,
+    add_explicit_summary(Postprocess::RunSummary  &summary,
                          const ExplicitLoopResult &result,
                          const double              n_particles)
     {
       const double wall = result.wall_time;
-      summary.set("analysis", "explicit dynamics");
-      summary.set("n_mpi_ranks",
-                  Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD));
-      summary.set("steps", static_cast<std::int64_t>(result.steps));
-      summary.set("end_time", result.end_time);
-      summary.set("kinetic_energy", result.energy.kinetic);
-      summary.set("internal_energy", result.energy.internal);
-      summary.set("plastic_work", result.energy.plastic);
-      summary.set("external_work", result.energy.external);
-      summary.set("energy_error", result.energy.relative_error());
-      summary.set("wall_time_s", wall);
-      summary.set("particle_steps_per_second",
-                  wall > 0 ? n_particles * result.steps / wall : 0.);
-      summary.set("time_output_s", result.output_time);
+      summary.analysis  = "explicit dynamics";
+      summary.n_mpi_ranks =
+        Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD);
+      summary.steps    = result.steps;
+      summary.end_time = result.end_time;
+      summary.energies = {result.energy.kinetic,
+                          result.energy.internal,
+                          result.energy.plastic,
+                          result.energy.external,
+                          result.energy.relative_error()};
+      summary.wall_time_s = wall;
+      summary.particle_steps_per_second =
+        wall > 0 ? n_particles * result.steps / wall : 0.;
+      summary.time_output_s = result.output_time;
     }
   } // namespace TimeIntegration
 } // namespace meshfrac

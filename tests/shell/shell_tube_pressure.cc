@@ -21,7 +21,7 @@
 #include <deal.II/distributed/shared_tria.h>
 #include <meshfrac/geometry/geometry_parameters.h>
 #include <meshfrac/material/material_parameters.h>
-#include <meshfrac/shell/shell_static_solver.h>
+#include <meshfrac/shell/tube_shell.h>
 
 namespace
 {

@@ -3,6 +3,8 @@
 
 #include <deal.II/base/parameter_handler.h>
 #include <meshfrac/application/parameters.h>
+#include <meshfrac/geometry/background_mesh.h>
+#include <meshfrac/postprocess/run_summary.h>
 
 namespace meshfrac
 {
@@ -42,6 +44,20 @@ namespace meshfrac
     /// Throw InputError for every chosen option that is not implemented yet.
     void
     check_availability() const;
+
+    /// Solver/Method = Mindlin shell: the static or explicit shell driver.
+    void
+    run_shell(Postprocess::RunSummary &summary) const;
+
+    /// Solver/Method = EFG: the background mesh, then (End time > 0) the
+    /// static or explicit EFG driver.
+    void
+    run_efg(Postprocess::RunSummary &summary) const;
+
+    /// The summary of a run that stops after the mesh (End time = 0).
+    static void
+    summary_of_mesh(const Geometry::MeshMeasures &measures,
+                    Postprocess::RunSummary      &summary);
 
     const dealii::ParameterHandler &prm;
     const Parameters               &parameters;

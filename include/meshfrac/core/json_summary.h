@@ -41,6 +41,10 @@ namespace meshfrac
     set(const std::string                                 &key,
         const std::vector<std::pair<std::string, double>> &values);
 
+    /// Set every key of @p other, in its order (replacing equal keys).
+    void
+    append(const JsonSummary &other);
+
     /// The JSON text.
     std::string
     to_string() const;

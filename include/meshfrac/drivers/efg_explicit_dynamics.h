@@ -1,12 +1,11 @@
-#ifndef meshfrac_solvers_efg_explicit_solver_h
-#define meshfrac_solvers_efg_explicit_solver_h
+#ifndef meshfrac_drivers_efg_explicit_dynamics_h
+#define meshfrac_drivers_efg_explicit_dynamics_h
 
 #include <deal.II/distributed/tria.h>
 #include <meshfrac/application/parameters.h>
-#include <meshfrac/core/json_summary.h>
+#include <meshfrac/postprocess/run_summary.h>
 #include <ostream>
 #include <string>
-#include <utility>
 
 namespace meshfrac
 {
@@ -43,7 +42,7 @@ namespace meshfrac
       const Parameters                                      &parameters,
       const dealii::parallel::distributed::Triangulation<3> &triangulation,
       const std::string                                     &directory,
-      JsonSummary                                           &summary,
+      Postprocess::RunSummary                               &summary,
       std::ostream                                          &out);
   } // namespace Drivers
 } // namespace meshfrac

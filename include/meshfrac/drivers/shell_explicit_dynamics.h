@@ -2,7 +2,7 @@
 #define meshfrac_solvers_shell_explicit_solver_h
 
 #include <meshfrac/application/parameters.h>
-#include <meshfrac/core/json_summary.h>
+#include <meshfrac/postprocess/run_summary.h>
 #include <ostream>
 #include <string>
 
@@ -42,10 +42,10 @@ namespace meshfrac
      * Collective.
      */
     void
-    run_shell_explicit_dynamics(const Parameters  &parameters,
-                                const std::string &directory,
-                                JsonSummary       &summary,
-                                std::ostream      &out);
+    run_shell_explicit_dynamics(const Parameters        &parameters,
+                                const std::string       &directory,
+                                Postprocess::RunSummary &summary,
+                                std::ostream            &out);
   } // namespace Drivers
 } // namespace meshfrac
 

@@ -12,15 +12,12 @@
 #include <deal.II/lac/trilinos_vector.h>
 #include <functional>
 #include <memory>
-#include <meshfrac/application/parameters.h>
-#include <meshfrac/core/json_summary.h>
 #include <meshfrac/efg/efg_parameters.h>
 #include <meshfrac/efg/efg_values.h>
 #include <meshfrac/efg/neighbour_search.h>
 #include <meshfrac/efg/particle_set.h>
 #include <meshfrac/efg/shape_table.h>
 #include <meshfrac/efg/visibility.h>
-#include <ostream>
 #include <string>
 #include <vector>
 
@@ -277,38 +274,6 @@ namespace meshfrac
       dealii::TrilinosWrappers::SparseMatrix matrix;
       dealii::TrilinosWrappers::MPI::Vector  ghosted_solution;
     };
-
-    /**
-     * The static linear EFG analysis of the tube (Solver/Method = EFG,
-     * Analysis = static, End time > 0) on the background mesh
-     * @p triangulation: linear elasticity with Material/Young's modulus and
-     * Poisson's ratio under the wall pressure of the Loading model at the
-     * End time, applied as a dead load on the inner surface (for a constant
-     * pressure reached over the Ramp time: its value then); the notch slot
-     * is a void for the visibility criterion; Axial constraint = fixed ends
-     * prescribes u_x = 0 on both ends (Nitsche), free leaves the rigid modes
-     * to EFGStaticSolver. Writes to @p directory
-     *
-     *  - gauges.csv: time (the End time) and, in one row, the true hoop
-     *    strain ln|F e_theta| with F = I + Grad u_h at the point of
-     *    gauge_location() of every Output/Gauge points entry;
-     *  - solution.pvd with one .pvtu/.vtu point cloud of the particles (at
-     *    their reference positions): displacement u_h(X_I), the von Mises
-     *    and max principal stress of Grad u_h(X_I), and the fields of the
-     *    explicit output that a static elastic solution has trivially
-     *    (velocity, equivalent plastic strain, damage: 0; temperature: the
-     *    initial temperature);
-     *
-     * and fills @p summary with the contract keys and the solver's report
-     * (iterations, residual, free rigid modes). Collective.
-     */
-    void
-    run_efg_static(
-      const Parameters                                      &parameters,
-      const dealii::parallel::distributed::Triangulation<3> &triangulation,
-      const std::string                                     &directory,
-      JsonSummary                                           &summary,
-      std::ostream                                          &out);
   } // namespace EFGSolid
 } // namespace meshfrac
 

@@ -65,6 +65,14 @@ namespace meshfrac
       /// fragments.
       double fragment_mass_fraction = 1e-3;
 
+      /// The critical max principal stress: Critical stress factor x
+      /// @p yield_stress [Pa] (the EFG criterion and the shell's erosion).
+      double
+      critical_stress(const double yield_stress) const
+      {
+        return critical_stress_factor * yield_stress;
+      }
+
       /// Does the criterion read the max principal stress?
       bool
       uses_stress() const

@@ -12,11 +12,8 @@
 #include <deal.II/lac/vector.h>
 #include <functional>
 #include <map>
-#include <meshfrac/application/parameters.h>
-#include <meshfrac/core/json_summary.h>
 #include <meshfrac/shell/element_matrices.h>
 #include <meshfrac/shell/shell_model.h>
-#include <ostream>
 #include <string>
 #include <vector>
 
@@ -195,68 +192,6 @@ namespace meshfrac
       dealii::AffineConstraints<double>            constraints;
       dealii::Vector<double>                       solution;
     };
-
-    /**
-     * Write the tube's mid-surface mesh (Geometry::write_mid_surface_mesh())
-     * to @p msh_file on rank 0 and read it into @p triangulation (empty).
-     * Collective.
-     */
-    void
-    create_tube_mid_surface(const Geometry::GeometryParameters &geometry,
-                            const std::string                  &msh_file,
-                            dealii::Triangulation<2, 3>        &triangulation);
-
-    /**
-     * The section of the tube's shell: Material/Young's modulus and
-     * Poisson's ratio, Geometry/Wall thickness on the wall cells, the
-     * ligament under the notch (wall thickness minus notch depth) on the
-     * notch strip.
-     */
-    Shell::ShellSection
-    tube_section(const Geometry::GeometryParameters &geometry,
-                 const Material::MaterialParameters &material);
-
-    /// The exact director of the tube's mid-surface: radial, (0, y, z).
-    dealii::Tensor<1, 3>
-    tube_director(const dealii::Point<3> &x);
-
-    /**
-     * The supports of the tube of @p geometry on @p triangulation (the
-     * solver's): the hoop displacement is zero at the three vertices of the
-     * ignition end nearest to 0, 120 and 240 degrees, and the axial
-     * displacement at all vertices of the ignition end (or, if
-     * @p fixed_ends, of both ends, together with the rotation about the
-     * hoop direction there: u_x = 0 through the thickness, as the EFG holds
-     * the end faces). With free ends this is statically determinate: a load
-     * without resultant (a pressure) has no reaction.
-     */
-    void
-    add_tube_supports(ShellStaticSolver                  &solver,
-                      const dealii::Triangulation<2, 3>  &triangulation,
-                      const Geometry::GeometryParameters &geometry,
-                      bool                                fixed_ends);
-
-    /**
-     * The static linear shell analysis of the tube (Solver/Method = Mindlin
-     * shell, Analysis = static, End time > 0): the mid-surface mesh of
-     * Geometry::write_mid_surface_mesh() (written to @p directory as
-     * mid_surface.msh) with tube_section() and tube_director(); the wall
-     * pressure of the Loading model at the End time acts on the mid-surface
-     * as p r_i / r_m (the resultant of p on the inner surface, per unit
-     * mid-surface area); add_tube_supports() with fixed ends if Boundary
-     * conditions/Axial constraint = fixed ends. Writes to
-     * @p directory gauges.csv (time and the true hoop strain ln|F e_theta|
-     * on the mid-surface at every Output/Gauge points entry; notch gauges
-     * read the notch strip) and solution.pvd (see
-     * ShellStaticSolver::write_solution()), and fills @p summary with the
-     * contract keys (n_particles: the number of vertices) and the gauge
-     * strains (gauge_hoop_strains). Collective.
-     */
-    void
-    run_shell_static(const Parameters  &parameters,
-                     const std::string &directory,
-                     JsonSummary       &summary,
-                     std::ostream      &out);
   } // namespace Shell
 } // namespace meshfrac
 

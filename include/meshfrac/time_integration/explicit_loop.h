@@ -2,10 +2,11 @@
 #define meshfrac_solvers_explicit_run_h
 
 #include <functional>
-#include <meshfrac/application/parameters.h>
-#include <meshfrac/core/json_summary.h>
+#include <meshfrac/postprocess/run_summary.h>
+#include <meshfrac/postprocess/strain_gauges.h>
 #include <meshfrac/time_integration/central_difference.h>
 #include <meshfrac/time_integration/energy_balance.h>
+#include <meshfrac/time_integration/explicit_dynamics_parameters.h>
 #include <meshfrac/time_integration/explicit_system.h>
 #include <ostream>
 #include <string>
@@ -15,12 +16,22 @@ namespace meshfrac
 {
   namespace TimeIntegration
   {
-    /// The fracture columns of a statistics.csv row.
-    struct FractureColumns
+    /// The solver's part of a statistics.csv row.
+    struct SolverColumns
     {
-      double broken_bonds = 0, fragments = 1, crack_facets = 0, crack_area = 0,
-             crack_upstream = 0, crack_downstream = 0, crack_angle = 0,
-             fracture_energy = 0;
+      /// The contract's fracture columns: broken bonds (or eroded
+      /// elements) and fragments.
+      double broken_bonds = 0, fragments = 1;
+      /// The values of ExplicitLoopHooks::column_names, in their order.
+      std::vector<double> values;
+    };
+
+    /// The settings of run_explicit_loop().
+    struct ExplicitLoopSettings
+    {
+      /// The end of the simulated time [s].
+      double                     end_time = 0;
+      ExplicitDynamicsParameters dynamics;
     };
 
     /// What an explicit solver plugs into run_explicit_loop().
@@ -29,11 +40,14 @@ namespace meshfrac
       /// After every step, before its output (fracture, erosion); may be
       /// empty. Collective.
       std::function<void(const CentralDifference::StepInfo &)> after_step;
-      /// The fracture columns of a statistics row. Collective.
-      std::function<FractureColumns()> fracture_columns;
-      /// The hoop strains of Output/Gauge points, in their order.
-      /// Collective.
-      std::function<std::vector<double>()> gauge_strains;
+      /// The names of the columns that the solver adds to statistics.csv
+      /// after the loop's own (time ... energy_error).
+      std::vector<std::string> column_names;
+      /// The solver's part of a statistics row; may be empty (no fracture,
+      /// no added columns). Collective.
+      std::function<SolverColumns()> solver_columns;
+      /// The strain gauges of gauges.csv (null: a time column only).
+      const Postprocess::StrainGauges *gauges = nullptr;
       /// Write the solution output at a time, with the velocity.
       /// Collective.
       std::function<void(double, const DistributedVector &)> write_output;
@@ -54,30 +68,32 @@ namespace meshfrac
 
     /**
      * The time loop of the explicit solvers (EFG and Mindlin shell): the
-     * central-difference integrator on @p system with the Explicit dynamics
-     * settings of @p parameters; rows of statistics.csv (the contract
-     * columns) and gauges.csv in @p directory at every Statistics interval
-     * and at the last step; the solution output at step 0, every Output
+     * central-difference integrator on @p system to the end time of
+     * @p settings with its Explicit dynamics settings; rows of
+     * statistics.csv (time, step, dt, kinetic_energy, internal_energy,
+     * plastic_work, external_work, broken_bonds, fragments, energy_error,
+     * then the solver's columns) and gauges.csv in @p directory at every
+     * Statistics interval and at the last step; the solution output at step 0, every Output
      * interval and the last step; progress lines on @p out. When the
      * integrator's instability guard stops the run, the state at which it
      * stopped gets a final row and output before the diagnostic is
      * rethrown. Collective.
      */
     ExplicitLoopResult
-    run_explicit_loop(ExplicitSystem          &system,
-                      const Parameters        &parameters,
+    run_explicit_loop(ExplicitSystem             &system,
+                      const ExplicitLoopSettings &settings,
                       const std::string       &directory,
                       const ExplicitLoopHooks &hooks,
                       std::ostream            &out);
 
     /**
-     * The summary.json keys of an explicit run: analysis, n_mpi_ranks,
-     * steps, end_time, the energies and energy_error, wall_time_s and
+     * The summary of an explicit run: analysis, n_mpi_ranks, steps,
+     * end_time, the energies and their error, wall_time_s,
      * particle_steps_per_second (@p n_particles x steps / wall time) and
      * time_output_s (the solution output's share of the wall time).
      */
     void
-    add_explicit_summary(JsonSummary              &summary,
+    add_explicit_summary(Postprocess::RunSummary  &summary,
                          const ExplicitLoopResult &result,
                          double                    n_particles);
   } // namespace TimeIntegration
