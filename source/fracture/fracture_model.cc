@@ -59,11 +59,6 @@ namespace meshfrac
                  static_cast<std::int64_t>(std::floor(x[2] / spacing))}};
       }
 
-      /// Doubles per candidate record of the gather: criterion over
-      /// critical value, centre, normal, radius, tributary area, rank, local
-      /// point, may it start a crack.
-      constexpr unsigned int record_size = 12;
-
       /// Half-width of the band about a facet's plane, in facet radii, in
       /// which a shielded point may still fail (see shielded()): a quarter
       /// of a radius, half the quadrature point spacing for the default
@@ -71,16 +66,66 @@ namespace meshfrac
       constexpr double band_factor = 0.25;
 
       /// Below this fraction of the critical value in every raw stress the
-      /// smoothed stress is not computed (see evaluate()).
+      /// smoothed stress is not computed (see may_meet_criterion()).
       constexpr double smoothing_margin = 0.8;
+
+      /// Doubles per candidate record of the gather: criterion over
+      /// critical value, centre, normal, radius, tributary area, rank, local
+      /// point, may it start a crack.
+      constexpr unsigned int record_size = 12;
+
+      /// One candidate record.
+      using CandidateRecord = std::array<double, record_size>;
+
+      /// The candidate records of all ranks (@p gathered, per rank), the
+      /// most overloaded first (ties by position).
+      std::vector<CandidateRecord>
+      sorted_candidates(const std::vector<std::vector<double>> &gathered)
+      {
+        std::vector<CandidateRecord> candidates;
+        for (const auto &from_rank : gathered)
+          for (unsigned int k = 0; k < from_rank.size(); k += record_size)
+            {
+              CandidateRecord record;
+              std::copy(from_rank.begin() + k,
+                        from_rank.begin() + k + record_size,
+                        record.begin());
+              candidates.push_back(record);
+            }
+        std::sort(candidates.begin(),
+                  candidates.end(),
+                  [](const auto &a, const auto &b) {
+                    if (a[0] != b[0])
+                      return a[0] > b[0];
+                    return std::lexicographical_compare(a.begin() + 1,
+                                                        a.begin() + 4,
+                                                        b.begin() + 1,
+                                                        b.begin() + 4);
+                  });
+        return candidates;
+      }
+
+      /// The facet of candidate @p record, failed at time @p time.
+      CrackFacet
+      facet_of(const CandidateRecord &record, const double time)
+      {
+        CrackFacet facet;
+        facet.centre = Point<3>(record[1], record[2], record[3]);
+        for (unsigned int d = 0; d < 3; ++d)
+          facet.normal[d] = record[4 + d];
+        facet.radius         = record[7];
+        facet.tributary_area = record[8];
+        facet.time           = time;
+        return facet;
+      }
     } // namespace
 
 
 
-    FractureModel::FractureModel(const FractureParameters    &parameters,
-                                 const double                 yield_stress,
-                                 EFGSolid::EFGExplicitSystem &system,
-                                 EFG::Visibility<3>          &visibility)
+    FractureModel::FractureModel(const FractureParameters &parameters,
+                                 const double              yield_stress,
+                                 CrackableBody            &body,
+                                 EFG::Visibility<3>       &visibility)
       : parameters(parameters)
       , sigma_c(parameters.critical_stress_factor * yield_stress)
       , at_quadrature_points(
@@ -88,34 +133,34 @@ namespace meshfrac
           FractureParameters::CriterionStress::quadrature_point)
       , reads_stress(parameters.uses_stress())
       , reads_plastic_strain(parameters.uses_plastic_strain())
-      , system(system)
+      , body(body)
       , visibility(visibility)
       , n_initial_obstacles(visibility.n_obstacles())
     {
-      bond_network.build(system.neighbour_search(), visibility);
+      bond_network.build(body.neighbour_search(), visibility);
       std::vector<std::pair<Point<3>, unsigned int>> points;
-      for (unsigned int q = 0; q < system.n_local_points(); ++q)
-        points.emplace_back(system.reference_point(q), q);
+      for (unsigned int q = 0; q < body.n_local_points(); ++q)
+        points.emplace_back(body.reference_point(q), q);
       point_tree = pack_rtree(points);
-      for (unsigned int i = 0; i < system.particles().n_locally_owned(); ++i)
-        particle_masses.push_back(system.particle_mass(i));
+      for (unsigned int i = 0; i < body.particles().n_locally_owned(); ++i)
+        particle_masses.push_back(body.particle_mass(i));
       // The lumped masses sum to rho V (partition of unity).
       density = Utilities::MPI::sum(std::accumulate(particle_masses.begin(),
                                                     particle_masses.end(),
                                                     0.),
-                                    system.particles().get_communicator()) /
-                system.material_volume();
+                                    body.particles().get_communicator()) /
+                body.material_volume();
       if (parameters.flaw_spacing > 0)
         find_flaws();
       else if (parameters.critical_value_scatter != 0)
-        for (unsigned int q = 0; q < system.n_local_points(); ++q)
+        for (unsigned int q = 0; q < body.n_local_points(); ++q)
           critical_scale.push_back(1 +
                                    parameters.critical_value_scatter *
-                                     position_hash(system.reference_point(q)));
+                                     position_hash(body.reference_point(q)));
       if (parameters.fracture_energy > 0)
         {
           cohesion.emplace(sigma_c, parameters.fracture_energy);
-          system.add_particle_forces([this](std::vector<Tensor<1, 3>> &force) {
+          body.add_particle_forces([this](std::vector<Tensor<1, 3>> &force) {
             cohesion->add_forces(
               [this](const unsigned int i) { return particle_position(i); },
               force);
@@ -128,7 +173,7 @@ namespace meshfrac
     Point<3>
     FractureModel::particle_position(const unsigned int i) const
     {
-      return system.particles().position(i) + system.particle_displacement(i);
+      return body.particles().position(i) + body.particle_displacement(i);
     }
 
 
@@ -154,9 +199,9 @@ namespace meshfrac
         if (it == nearest.end() || candidate < it->second)
           nearest[cube] = candidate;
       };
-      for (unsigned int q = 0; q < system.n_local_points(); ++q)
+      for (unsigned int q = 0; q < body.n_local_points(); ++q)
         {
-          const Point<3> &x    = system.reference_point(q);
+          const Point<3> &x    = body.reference_point(q);
           const auto      cube = cube_of(x, spacing);
           Point<3>        flaw;
           for (unsigned int d = 0; d < 3; ++d)
@@ -170,7 +215,7 @@ namespace meshfrac
           records.insert(records.end(), candidate.begin(), candidate.end());
         }
       for (const std::vector<double> &from_rank :
-           Utilities::MPI::all_gather(system.particles().get_communicator(),
+           Utilities::MPI::all_gather(body.particles().get_communicator(),
                                       records))
         for (unsigned int r = 0; r < from_rank.size(); r += 7)
           keep_nearer({{std::llround(from_rank[r]),
@@ -180,10 +225,10 @@ namespace meshfrac
                         from_rank[r + 4],
                         from_rank[r + 5],
                         from_rank[r + 6]}});
-      flaw_scale.assign(system.n_local_points(), 0.);
-      for (unsigned int q = 0; q < system.n_local_points(); ++q)
+      flaw_scale.assign(body.n_local_points(), 0.);
+      for (unsigned int q = 0; q < body.n_local_points(); ++q)
         {
-          const Point<3> &x    = system.reference_point(q);
+          const Point<3> &x    = body.reference_point(q);
           const auto      cube = cube_of(x, spacing);
           const auto     &best = nearest.at(cube);
           if (best[1] == x[0] && best[2] == x[1] && best[3] == x[2])
@@ -214,7 +259,7 @@ namespace meshfrac
       double ratio = reads_stress ? principal_stress / sigma_c : 0;
       if (reads_plastic_strain)
         ratio = std::max(ratio,
-                         system.equivalent_plastic_strain(q) /
+                         body.equivalent_plastic_strain(q) /
                            parameters.critical_plastic_strain);
       if (!flaw_scale.empty())
         {
@@ -290,26 +335,20 @@ namespace meshfrac
         {
           const Tensor<1, 3> d      = it->first - facet.centre;
           const double       normal = d * facet.normal;
-          if (system.is_active(it->second) &&
+          if (body.is_active(it->second) &&
               std::abs(normal) <= band_factor * facet.radius &&
               (d - normal * facet.normal).norm() <= facet.radius)
-            system.deactivate(it->second);
+            body.deactivate(it->second);
         }
     }
 
 
 
-    unsigned int
-    FractureModel::evaluate(const unsigned int step, const double time)
+    bool
+    FractureModel::may_meet_criterion() const
     {
-      if (step % parameters.evaluation_interval != 0)
-        return 0;
-      const MPI_Comm     comm = system.particles().get_communicator();
-      const unsigned int rank = Utilities::MPI::this_mpi_process(comm);
-
-      // This rank's candidates: points where the criterion is met. The
-      // crack plane, and by default the stress criterion (physics.md: the
-      // stress at the particles), use the smoothed stress: at the
+      // The crack plane, and by default the stress criterion (physics.md:
+      // the stress at the particles), use the smoothed stress: at the
       // quadrature points around a crack tip the raw stress has its maximum
       // off the crack's plane and principal directions tilted by the tip
       // field (by up to 60 degrees). With Criterion stress = quadrature
@@ -324,13 +363,13 @@ namespace meshfrac
       // sigma_1 <= tr(sigma) / 3 + sqrt(2/3) |dev(sigma)| instead of an
       // eigenvalue solve per point.
       double largest = 0;
-      for (unsigned int q = 0; q < system.n_local_points(); ++q)
-        if (system.is_active(q))
+      for (unsigned int q = 0; q < body.n_local_points(); ++q)
+        if (body.is_active(q))
           {
             double bound = 0;
             if (reads_stress)
               {
-                const SymmetricTensor<2, 3> sigma = system.cauchy_stress(q);
+                const SymmetricTensor<2, 3> sigma = body.cauchy_stress(q);
                 bound                             = trace(sigma) / 3 +
                         std::sqrt(2. / 3.) * deviator(sigma).norm();
               }
@@ -339,99 +378,83 @@ namespace meshfrac
               std::max(largest, criterion_ratio(q, bound, may_nucleate));
           }
       const bool smoothed_criterion = reads_stress && !at_quadrature_points;
-      if (Utilities::MPI::max(largest, comm) <
-          (smoothed_criterion ? smoothing_margin : 1.))
-        return 0;
+      return Utilities::MPI::max(largest,
+                                 body.particles().get_communicator()) >=
+             (smoothed_criterion ? smoothing_margin : 1.);
+    }
+
+
+
+    std::vector<double>
+    FractureModel::candidate_records(const unsigned int rank) const
+    {
       const std::vector<SymmetricTensor<2, 3>> stress =
-        system.smoothed_stresses();
+        body.smoothed_stresses();
       // Points that fail only as extensions (with flaws) are candidates
       // only near a crack or an initial obstacle: in a uniformly loaded
       // body above the critical value every point would be one, every step.
-      std::vector<std::tuple<unsigned int, double, bool>> local_candidates;
-      for (unsigned int q = 0; q < system.n_local_points(); ++q)
-        if (system.is_active(q))
+      std::vector<double> records;
+      for (unsigned int q = 0; q < body.n_local_points(); ++q)
+        if (body.is_active(q))
           {
             const double principal_stress =
               !reads_stress        ? 0 :
-              at_quadrature_points ? eigenvalues(system.cauchy_stress(q))[0] :
+              at_quadrature_points ? eigenvalues(body.cauchy_stress(q))[0] :
                                      eigenvalues(stress[q])[0];
             bool         may_nucleate;
             const double ratio =
               criterion_ratio(q, principal_stress, may_nucleate);
+            const Point<3> &x = body.reference_point(q);
             if (ratio >= 1 &&
-                (may_nucleate || could_extend(system.reference_point(q),
+                (may_nucleate || could_extend(x,
                                               parameters.facet_size_factor *
-                                                system.support_radius_at(q))))
-              local_candidates.emplace_back(q, ratio, may_nucleate);
+                                                body.support_radius_at(q))))
+              {
+                // The reference normal of the current principal plane:
+                // F^T n.
+                Tensor<1, 3> normal = transpose(body.deformation_gradient(q)) *
+                                      eigenvectors(stress[q])[0].second;
+                normal /= normal.norm();
+                records.insert(records.end(),
+                               {ratio,
+                                x[0],
+                                x[1],
+                                x[2],
+                                normal[0],
+                                normal[1],
+                                normal[2],
+                                parameters.facet_size_factor *
+                                  body.support_radius_at(q),
+                                std::pow(body.point_weight(q), 2. / 3.),
+                                double(rank),
+                                double(q),
+                                double(may_nucleate)});
+              }
           }
+      return records;
+    }
 
-      std::vector<double> records;
-      for (const auto &[q, ratio, may_nucleate] : local_candidates)
-        {
-          const Point<3> &x = system.reference_point(q);
-          // The reference normal of the current principal plane: F^T n.
-          Tensor<1, 3> normal = transpose(system.deformation_gradient(q)) *
-                                eigenvectors(stress[q])[0].second;
-          normal /= normal.norm();
-          records.insert(records.end(),
-                         {ratio,
-                          x[0],
-                          x[1],
-                          x[2],
-                          normal[0],
-                          normal[1],
-                          normal[2],
-                          parameters.facet_size_factor *
-                            system.support_radius_at(q),
-                          std::pow(system.point_weight(q), 2. / 3.),
-                          double(rank),
-                          double(q),
-                          double(may_nucleate)});
-        }
 
-      // All ranks' candidates, the most overloaded first (ties by
-      // position): every rank takes the same decisions in the same order,
-      // for any partition.
-      std::vector<std::vector<double>> gathered =
-        Utilities::MPI::all_gather(comm, records);
-      std::vector<std::array<double, record_size>> candidates;
-      for (const auto &from_rank : gathered)
-        for (unsigned int k = 0; k < from_rank.size(); k += record_size)
-          {
-            std::array<double, record_size> record;
-            std::copy(from_rank.begin() + k,
-                      from_rank.begin() + k + record_size,
-                      record.begin());
-            candidates.push_back(record);
-          }
-      std::sort(candidates.begin(),
-                candidates.end(),
-                [](const auto &a, const auto &b) {
-                  if (a[0] != b[0])
-                    return a[0] > b[0];
-                  return std::lexicographical_compare(a.begin() + 1,
-                                                      a.begin() + 4,
-                                                      b.begin() + 1,
-                                                      b.begin() + 4);
-                });
 
+    unsigned int
+    FractureModel::evaluate(const unsigned int step, const double time)
+    {
+      if (step % parameters.evaluation_interval != 0 || !may_meet_criterion())
+        return 0;
+      const MPI_Comm     comm = body.particles().get_communicator();
+      const unsigned int rank = Utilities::MPI::this_mpi_process(comm);
+      // Every rank takes the same decisions in the same order, for any
+      // partition.
+      const std::vector<CandidateRecord> candidates = sorted_candidates(
+        Utilities::MPI::all_gather(comm, candidate_records(rank)));
       std::vector<BoundingBox<3>> regions;
       const unsigned int          n_before = all_facets.size();
-      for (const auto &record : candidates)
-        {
-          CrackFacet facet;
-          facet.centre = Point<3>(record[1], record[2], record[3]);
-          for (unsigned int d = 0; d < 3; ++d)
-            facet.normal[d] = record[4 + d];
-          facet.radius         = record[7];
-          facet.tributary_area = record[8];
-          facet.time           = time;
-          insert(facet,
-                 record[9] == rank ? static_cast<unsigned int>(record[10]) :
-                                     numbers::invalid_unsigned_int,
-                 record[11] != 0,
-                 regions);
-        }
+      for (const CandidateRecord &record : candidates)
+        insert(facet_of(record, time),
+               record[9] == rank ? static_cast<unsigned int>(record[10]) :
+                                   numbers::invalid_unsigned_int,
+               record[11] != 0,
+               regions);
       rebuild(regions, n_before, true);
       return regions.size();
     }
@@ -495,7 +518,7 @@ namespace meshfrac
       all_facets.push_back(facet);
       local_point_of_facet.push_back(failed_point);
       if (failed_point != numbers::invalid_unsigned_int)
-        system.deactivate(failed_point);
+        body.deactivate(failed_point);
       deactivate_points_on(facet);
     }
 
@@ -508,7 +531,7 @@ namespace meshfrac
     {
       if (regions.empty())
         return;
-      system.rebuild_near(regions, parameters.conditioning_ratio);
+      body.rebuild_near(regions, parameters.conditioning_ratio);
       for (EFG::ShapeTable<3> *table : attached)
         table->update(regions);
       const std::vector<BondNetwork::BrokenBond> broken =
@@ -528,7 +551,7 @@ namespace meshfrac
       const std::vector<BondNetwork::BrokenBond> &broken,
       const unsigned int                          first_new_facet) const
     {
-      const EFG::ParticleSet<3> &particles = system.particles();
+      const EFG::ParticleSet<3> &particles = body.particles();
       // V / S(n) at the owned end of each record, keyed by the ends'
       // global indices (owned, partner).
       using Key = std::pair<types::global_dof_index, types::global_dof_index>;
@@ -580,7 +603,7 @@ namespace meshfrac
     FractureModel::dissipated_energy() const
     {
       return cohesion ? cohesion->dissipated_energy(
-                          system.particles().get_communicator()) :
+                          body.particles().get_communicator()) :
                         0.;
     }
 
@@ -590,23 +613,22 @@ namespace meshfrac
     FractureModel::peaks() const
     {
       const std::vector<SymmetricTensor<2, 3>> smoothed =
-        system.smoothed_stresses();
+        body.smoothed_stresses();
       Peaks peaks;
       peaks.quadrature_stress = peaks.smoothed_stress =
         -std::numeric_limits<double>::max();
-      for (unsigned int q = 0; q < system.n_local_points(); ++q)
-        if (system.is_active(q))
+      for (unsigned int q = 0; q < body.n_local_points(); ++q)
+        if (body.is_active(q))
           {
             peaks.quadrature_stress =
               std::max(peaks.quadrature_stress,
-                       eigenvalues(system.cauchy_stress(q))[0]);
+                       eigenvalues(body.cauchy_stress(q))[0]);
             peaks.smoothed_stress =
               std::max(peaks.smoothed_stress, eigenvalues(smoothed[q])[0]);
             peaks.plastic_strain =
-              std::max(peaks.plastic_strain,
-                       system.equivalent_plastic_strain(q));
+              std::max(peaks.plastic_strain, body.equivalent_plastic_strain(q));
           }
-      const MPI_Comm comm = system.particles().get_communicator();
+      const MPI_Comm comm = body.particles().get_communicator();
       peaks.quadrature_stress =
         Utilities::MPI::max(peaks.quadrature_stress, comm);
       peaks.smoothed_stress = Utilities::MPI::max(peaks.smoothed_stress, comm);
@@ -638,7 +660,7 @@ namespace meshfrac
           {
             result.first.push_back(all_facets[f]);
             result.second.push_back(
-              system.point_displacement(local_point_of_facet[f]));
+              body.point_displacement(local_point_of_facet[f]));
           }
       return result;
     }

@@ -13,9 +13,15 @@
 #include <meshfrac/efg/particle_set.h>
 #include <meshfrac/efg/shape_table.h>
 #include <meshfrac/efg/visibility.h>
+#include <meshfrac/efg_solid/follower_pressure.h>
+#include <meshfrac/efg_solid/nodal_stabilisation.h>
+#include <meshfrac/efg_solid/particle_coefficients.h>
+#include <meshfrac/efg_solid/particle_projection.h>
+#include <meshfrac/fracture/crackable_body.h>
 #include <meshfrac/loading/pressure_history.h>
 #include <meshfrac/material/material_model.h>
 #include <meshfrac/time_integration/explicit_system.h>
+#include <optional>
 #include <vector>
 
 namespace meshfrac
@@ -25,32 +31,24 @@ namespace meshfrac
     /**
      * The total-Lagrangian EFG discretisation of the solid tube as an
      * ExplicitSystem (physics.md 1, 2): three displacement coefficients per
-     * particle in a ghosted TimeIntegration::DistributedVector (dof 3 I + c of
-     * global particle I), row-sum lumped mass M_I = rho0 sum_q N_I(X_q) JxW_q,
-     * and per step
+     * particle in a ghosted TimeIntegration::DistributedVector
+     * (ParticleCoefficients), row-sum lumped mass M_I = rho0 sum_q N_I(X_q)
+     * JxW_q, and per step
      *
      *  - the internal force: gather the coefficients of each cell's
      *    particles, F = I + sum_I u_I (x) Grad N_I at every quadrature point,
      *    one batched material update for all points of the rank, scatter
      *    f_I += P Grad N_I JxW, compress(add);
      *  - the external force: the pressure of the PressureHistory on the
-     *    inner surface (boundary id inner_surface) as a follower load,
-     *    t dA = -p J F^-T N dA0 (N the outward reference normal, so that a
-     *    positive internal pressure pushes the wall outwards; Nanson's
-     *    formula gives the current area and normal), p evaluated at the
-     *    reference axial position of the pressure point: the face
-     *    quadrature points, or with nodal integration on particles at the
-     *    mesh vertices the inner-surface particles, each with its share
-     *    N dA0 of the area (ParticleSet::boundary_area_vectors()) and the F
-     *    of its nodal point.
+     *    inner surface as a follower load (FollowerPressure).
      *
      * Integration (EFG/Integration): at the Gauss points of the background
      * cells, or at the particles (nodal integration, one point per owned
      * particle with its volume as weight: "the points" below are then the
      * particles). Nodal integration is stabilised by a penalty on the
      * non-affine part of the coefficients of the nearest particles of each
-     * support (see initialize_stabilisation()), which linear fields and
-     * rigid motions do not feel.
+     * support (NodalStabilisation), which linear fields and rigid motions
+     * do not feel.
      *
      * Fixed ends (Axial constraint = fixed ends): the MLS functions are not
      * interpolating, so the axial coefficient u_I,x of every particle whose
@@ -60,18 +58,20 @@ namespace meshfrac
      * stiffer band of one support radius at each end (axial motion only;
      * radial motion stays free).
      *
-     * Fracture (Fracture::FractureModel) works through the per-point
-     * interface below: the max principal stress at the cell quadrature
-     * points, deactivate() for a failed point (its stress is zero from then
-     * on; the particles keep their mass) and rebuild_near() when crack
-     * facets have been added to the visibility.
+     * Fracture (Fracture::FractureModel) works through the
+     * Fracture::CrackableBody interface, whose points are the cell
+     * quadrature points: the stress at them, deactivate() for a failed
+     * point (its stress is zero from then on; the particles keep their
+     * mass), the smoothed stress (ParticleProjection) and rebuild_near()
+     * when crack facets have been added to the visibility.
      *
      * Stable time step: min over the background cells of the shortest edge
      * (the particle spacing for particles on the mesh vertices) divided by
      * the largest dilatational wave speed of the material states; the
      * integrator multiplies it by the Courant factor.
      */
-    class EFGExplicitSystem : public TimeIntegration::ExplicitSystem
+    class EFGExplicitSystem final : public TimeIntegration::ExplicitSystem,
+                                    public Fracture::CrackableBody
     {
     public:
       /**
@@ -88,6 +88,9 @@ namespace meshfrac
         std::unique_ptr<Loading::PressureHistory>              pressure,
         bool                                                   fixed_ends,
         double                                                 tube_length);
+
+      /// @name The explicit system
+      /// @{
 
       void
       initialize_vector(
@@ -129,62 +132,105 @@ namespace meshfrac
       set_initial_velocity(
         std::function<dealii::Tensor<1, 3>(const dealii::Point<3> &)> field);
 
+      /// @}
+
+      /// @name The crackable body (the points are the cell quadrature points)
+      /// @{
+
+      const EFG::ParticleSet<3> &
+      particles() const override
+      {
+        return particle_set;
+      }
+
+      const EFG::NeighbourSearch<3> &
+      neighbour_search() const override
+      {
+        return *search;
+      }
+
+      double
+      particle_mass(const unsigned int i) const override
+      {
+        return mass.local_element(coefficients.local_element(i));
+      }
+
+      /// The displacement coefficient of local particle @p i (owned or
+      /// ghost) of the last compute_forces().
+      dealii::Tensor<1, 3>
+      particle_displacement(unsigned int i) const override;
+
+      /// Every compute_forces() calls @p forces after the points' internal
+      /// force.
+      void
+      add_particle_forces(
+        std::function<void(std::vector<dealii::Tensor<1, 3>> &)> forces)
+        override;
+
+      /// Sum of the cell quadrature weights on all ranks [m^3].
+      double
+      material_volume() const override;
+
       /// Number of cell quadrature points of this rank (table order).
       unsigned int
-      n_local_points() const
+      n_local_points() const override
       {
         return cells.n_points();
       }
 
-      /// Reference position of local cell quadrature point @p q.
       const dealii::Point<3> &
-      reference_point(const unsigned int q) const
+      reference_point(const unsigned int q) const override
       {
         return cells.points[q];
       }
 
-      /// Quadrature weight (reference volume) of local point @p q.
       double
-      point_weight(const unsigned int q) const
+      point_weight(const unsigned int q) const override
       {
         return cells.JxW[q];
       }
 
-      /// The Cauchy stress at local point @p q (current state).
-      dealii::SymmetricTensor<2, 3>
-      cauchy_stress(unsigned int q) const;
+      bool
+      is_active(const unsigned int q) const override
+      {
+        return active[q];
+      }
 
-      /// The deformation gradient at local point @p q (current state).
+      void
+      deactivate(unsigned int q) override;
+
+      dealii::SymmetricTensor<2, 3>
+      cauchy_stress(unsigned int q) const override;
+
       const dealii::Tensor<2, 3> &
-      deformation_gradient(const unsigned int q) const
+      deformation_gradient(const unsigned int q) const override
       {
         return F_old[q];
       }
 
-      /// Equivalent plastic strain at local point @p q.
       double
-      equivalent_plastic_strain(const unsigned int q) const
+      equivalent_plastic_strain(const unsigned int q) const override
       {
         return states[q].equivalent_plastic_strain;
       }
 
-      /// Mean support radius of the particles whose support covers point q.
       double
-      support_radius_at(unsigned int q) const;
+      support_radius_at(unsigned int q) const override;
 
       /// u_h at local point @p q (from the last compute_forces()).
       dealii::Tensor<1, 3>
-      point_displacement(unsigned int q) const;
+      point_displacement(unsigned int q) const override;
 
-      /// Point @p q carries no stress from now on (a failed point).
-      void
-      deactivate(unsigned int q);
-
-      bool
-      is_active(const unsigned int q) const
-      {
-        return active[q];
-      }
+      /**
+       * The Cauchy stress smoothed over the supports, at every local cell
+       * point: the lumped L2 projection sigma_I to the particles, then
+       * sigma~(X_q) = sum_I N_I(X_q) sigma_I (ParticleProjection). The
+       * nonlocal stress of the fracture criterion: it does not depend on
+       * the partition (the projection sums go to the owners), and a
+       * deactivated (failed) point enters it with zero stress. Collective.
+       */
+      std::vector<dealii::SymmetricTensor<2, 3>>
+      smoothed_stresses() const override;
 
       /**
        * Recompute the shape functions of the cell and face points that can
@@ -201,7 +247,12 @@ namespace meshfrac
        */
       unsigned int
       rebuild_near(const std::vector<dealii::BoundingBox<3>> &regions,
-                   double conditioning_ratio);
+                   double conditioning_ratio) override;
+
+      /// @}
+
+      /// @name Output and statistics
+      /// @{
 
       /// Wall time of compute_forces() spent in the internal force without
       /// the material update (gather F, scatter P Grad N) [s], this rank.
@@ -218,20 +269,6 @@ namespace meshfrac
         return material_timer.seconds;
       }
 
-      /// The particles (owned and ghosts).
-      const EFG::ParticleSet<3> &
-      particles() const
-      {
-        return particle_set;
-      }
-
-      /// Lumped mass of owned particle @p i [kg].
-      double
-      particle_mass(const unsigned int i) const
-      {
-        return mass.local_element(vector_index[i]);
-      }
-
       /// The displacement of the last compute_forces(), with ghosts.
       const TimeIntegration::DistributedVector &
       ghosted_displacement() const
@@ -239,36 +276,9 @@ namespace meshfrac
         return u_ghosted;
       }
 
-      /// The displacement coefficient of local particle @p i (owned or
-      /// ghost) of the last compute_forces().
-      dealii::Tensor<1, 3>
-      particle_displacement(unsigned int i) const;
-
-      /**
-       * Forces between particles (the cohesive forces of broken bonds):
-       * every compute_forces() calls @p forces after the points' internal
-       * force, with particle_displacement() at the new displacement, to add
-       * further internal forces to its argument, one per owned particle
-       * (zero on entry). The callee must outlive the time loop.
-       */
-      void
-      add_particle_forces(
-        std::function<void(std::vector<dealii::Tensor<1, 3>> &)> forces);
-
-      /// The neighbour search (for shape functions at further points).
-      const EFG::NeighbourSearch<3> &
-      neighbour_search() const
-      {
-        return *search;
-      }
-
       /// Total number of cell quadrature points on all ranks.
       dealii::types::global_dof_index
       n_quadrature_points() const;
-
-      /// Sum of the cell quadrature weights on all ranks [m^3].
-      double
-      material_volume() const;
 
       /// Number of axially constrained particles on all ranks.
       dealii::types::global_dof_index
@@ -282,25 +292,13 @@ namespace meshfrac
       }
 
       /**
-       * Project per-point data to the owned particles by the lumped L2
-       * projection d_I = sum_q N_I d_q JxW / sum_q N_I JxW, for output:
-       * column k of the result (n_locally_owned x 4) holds the von Mises
-       * stress, the max principal Cauchy stress, the equivalent plastic
-       * strain and the temperature. Collective.
+       * The per-point data projected to the owned particles
+       * (ParticleProjection::particle_fields()), for output: per particle
+       * the von Mises stress, the max principal Cauchy stress, the
+       * equivalent plastic strain and the temperature. Collective.
        */
       std::vector<std::array<double, 4>>
       particle_fields() const;
-
-      /**
-       * The Cauchy stress smoothed over the supports, at every local cell
-       * point: the lumped L2 projection sigma_I to the particles, then
-       * sigma~(X_q) = sum_I N_I(X_q) sigma_I. The nonlocal stress of the
-       * fracture criterion: it does not depend on the partition (the
-       * projection sums go to the owners), and a deactivated (failed)
-       * point enters it with zero stress. Collective.
-       */
-      std::vector<dealii::SymmetricTensor<2, 3>>
-      smoothed_stresses() const;
 
       /**
        * u_h(X) (and its gradient, for @p gradient not null) at the points
@@ -314,120 +312,93 @@ namespace meshfrac
                dealii::Tensor<1, 3>                     &value,
                dealii::Tensor<2, 3>                     *gradient) const;
 
+      /// @}
+
     private:
-      /**
-       * The lumped L2 projection of @p n_components values per cell point
-       * (@p point_values, point-major) to the particles: entry
-       * i * n_components + k for every local particle i (owned, and ghosts
-       * updated from their owners). Collective.
-       */
-      std::vector<double>
-      project_to_particles(const std::vector<double> &point_values,
-                           unsigned int               n_components) const;
-
-      /// Gather the deformation gradients of the points of @p table into
-      /// @p result, from the ghosted displacement.
+      /// Construction: the particles and their neighbour search.
       void
-      deformation_gradients(const EFG::ShapeTable<3>                 &table,
-                            const TimeIntegration::DistributedVector &u,
-                            std::vector<dealii::Tensor<2, 3>> &result) const;
+      place_particles(const EFG::EFGParameters &parameters);
 
-      /**
-       * Nodal-integration stabilisation (EFG/Stabilisation factor): the
-       * energy alpha M V sum_J |z_J|^2 / m of every point, with z_J = u_J -
-       * u_h(X) - (F - I)(X_J - X) the deviation of coefficient u_J from the
-       * linear fit and m = sum_J |X_J - X|^2, the sums over the
-       * @p neighbours nearest particles of the support (0: all). Orders the
-       * entries of every point by distance and sets up fit and
-       * stabilisation_diagonal.
-       */
+      /// Construction: the integration points (cell Gauss points, or the
+      /// owned particles) and their shape functions.
       void
-      initialize_stabilisation(unsigned int neighbours);
+      set_up_integration(const EFG::EFGParameters &parameters,
+                         const EFG::Visibility<3> *visibility);
 
-      /**
-       * Stabilised nodal integration: the deformation gradient of point
-       * @p q from the ghosted displacement and, in the same pass, the sums Z
-       * and S of the deviations z_J of the stabilisation (stored in fit[q]).
-       */
-      dealii::Tensor<2, 3>
-      gather_with_fit(unsigned int q) const;
-
-      /// Stabilised nodal integration: add P Grad N JxW and the
-      /// stabilisation force (without its diagonal) of point @p q to
-      /// @p internal_force.
+      /// Construction: the row-sum lumped mass; a non-positive row sum
+      /// (possible in principle for MLS functions) falls back to rho0 V_I.
       void
-      scatter_with_fit(
-        unsigned int                        q,
-        TimeIntegration::DistributedVector &internal_force) const;
+      compute_lumped_mass();
 
-      /// The ghosted displacement coefficient of cell entry @p e (stabilised
-      /// nodal integration).
-      dealii::Tensor<1, 3>
-      entry_displacement(unsigned int e) const;
+      /// Construction: hold the axial coefficients of the particles whose
+      /// supports reach an end plane of a tube of length @p tube_length.
+      void
+      constrain_ends(double tube_length);
 
-      /// The ghosted displacement coefficient whose x component has local
-      /// index @p first.
-      dealii::Tensor<1, 3>
-      ghosted_coefficient(unsigned int first) const;
+      /// Construction: the shortest cell edge on all ranks, for the stable
+      /// step.
+      void
+      find_min_spacing();
+
+      /// Construction: the stabilisation of nodal integration, if
+      /// @p parameters ask for it.
+      void
+      set_up_stabilisation(const EFG::EFGParameters &parameters);
+
+      /// Construction: the material states and deformation gradients of
+      /// the points (all active).
+      void
+      initialize_points();
 
       /**
-       * Gather the coefficients of group @p g of @p table from @p u into the
-       * buffer and write the deformation gradients of its points to
-       * @p result (one per point of the group).
+       * The internal force of the ghosted displacement for a step of
+       * @p time_step, in chunks of groups: gather F, one batched material
+       * update, scatter P Grad N (the chunk's shape data are still in the
+       * cache for the scatter); then the stabilisation's diagonal and the
+       * particle forces.
        */
       void
-      gather_group(const EFG::ShapeTable<3>                 &table,
-                   unsigned int                              g,
-                   const TimeIntegration::DistributedVector &u,
-                   dealii::Tensor<2, 3>                     *result) const;
+      compute_internal_force(
+        double                              time_step,
+        TimeIntegration::DistributedVector &internal_force);
+
+      /// F_new at the points of groups [@p g0, @p g1) of the cell table.
+      void
+      gather_deformation_gradients(unsigned int g0, unsigned int g1);
+
+      /// Add the plastic work of the active points in [@p q0, @p q1) and
+      /// zero the stress of the failed ones.
+      void
+      book_plastic_work(unsigned int q0, unsigned int q1);
 
       /// Add P Grad N JxW (and the stabilisation force) of the points of
-      /// cell group @p g to @p internal_force.
+      /// groups [@p g0, @p g1) to @p internal_force.
       void
-      scatter_group(unsigned int                        g,
-                    TimeIntegration::DistributedVector &internal_force) const;
+      scatter_stresses(unsigned int                        g0,
+                       unsigned int                        g1,
+                       TimeIntegration::DistributedVector &internal_force);
 
-      /// Append a pressure point: point @p point of group @p group of
-      /// pressure_table, carrying the reference area @p weight with the
-      /// outward unit normal @p normal.
+      /// Add the add_particle_forces() to the owned entries of
+      /// @p internal_force.
       void
-      add_pressure_point(unsigned int                group,
-                         unsigned int                point,
-                         double                      weight,
-                         const dealii::Tensor<1, 3> &normal);
+      apply_particle_forces(TimeIntegration::DistributedVector &internal_force);
 
-      /// Zero the buffer for the particles of group @p g of @p table.
+      /// Call @p f(local particle, N) for the entries of cell point @p q.
+      template <typename Function>
       void
-      clear_buffer(const EFG::ShapeTable<3> &table, unsigned int g) const;
-
-      /// Add the buffer of group @p g of @p table to @p vector.
-      void
-      add_buffer(const EFG::ShapeTable<3>           &table,
-                 unsigned int                        g,
-                 TimeIntegration::DistributedVector &vector) const;
+      for_each_entry_of_point(unsigned int q, const Function &f) const;
 
       const dealii::parallel::distributed::Triangulation<3> &tria;
       EFG::ParticleSet<3>                                    particle_set;
       std::unique_ptr<EFG::NeighbourSearch<3>>               search;
-      EFG::ShapeTable<3>                                     cells;
-      EFG::ShapeTable<3>                                     faces;
-      /**
-       * The pressure points: the face quadrature points on the inner
-       * surface, or with nodal integration on particles at the mesh
-       * vertices the inner-surface particles (points of the cell table).
-       * Per point its group and index in pressure_table, the reference area
-       * dA0 it carries, its outward unit normal N and its axial position.
-       */
-      const EFG::ShapeTable<3>                 *pressure_table = nullptr;
-      std::vector<unsigned int>                 pressure_group, pressure_point;
-      std::vector<double>                       pressure_weight;
-      std::vector<dealii::Tensor<1, 3>>         pressure_normal;
-      std::vector<double>                       pressure_x;
-      std::unique_ptr<Material::MaterialModel>  material;
-      std::unique_ptr<Loading::PressureHistory> pressure;
-      std::shared_ptr<const dealii::Utilities::MPI::Partitioner> partitioner;
-      /// Local vector element of component 0 of each local particle.
-      std::vector<unsigned int>          vector_index;
+      /// The integration points.
+      EFG::ShapeTable<3>                       cells;
+      ParticleCoefficients                     coefficients;
+      ParticleProjection                       projection;
+      std::unique_ptr<Material::MaterialModel> material;
+      std::optional<FollowerPressure>          inner_pressure;
+      /// Nodal integration only (if its factor is positive).
+      std::optional<NodalStabilisation>  stabilisation;
       TimeIntegration::DistributedVector mass;
       /// Ghosted copy of the displacement of the last compute_forces().
       TimeIntegration::DistributedVector u_ghosted;
@@ -438,35 +409,6 @@ namespace meshfrac
       /// Owned particles whose axial coefficient is held at zero.
       std::vector<unsigned int> constrained;
       double                    min_spacing = 0;
-      /// alpha M of the nodal-integration stabilisation (0: none).
-      double stabilisation = 0;
-      /// Per point: the linear fit data of the stabilisation.
-      struct LinearFit
-      {
-        /// The sums run over the first n_fit entries (the nearest
-        /// particles, EFG/Stabilisation neighbours).
-        unsigned int n_fit = 0;
-        /// sum_J dX_J and sum_J dX_J (x) dX_J (constant).
-        dealii::Tensor<1, 3> s1;
-        dealii::Tensor<2, 3> s2;
-        /// 2 alpha M V / sum_J |dX_J|^2.
-        double coefficient = 0;
-        /// Of the current step: u_h(X), Z = sum_J z_J, S = sum z_J (x) dX_J.
-        dealii::Tensor<1, 3> u_h, Z;
-        dealii::Tensor<2, 3> S;
-      };
-      mutable std::vector<LinearFit> fit;
-      /// Stabilised nodal integration, per entry: the local particle and
-      /// its vector element (component 0).
-      std::vector<unsigned int> entry_particle, entry_dof;
-      /// Per particle: the sum of the stabilisation coefficients c of the
-      /// points whose support holds it (the diagonal of the force).
-      TimeIntegration::DistributedVector stabilisation_diagonal;
-
-      /// Call @p f(local particle, N) for the entries of cell point @p q.
-      template <typename Function>
-      void
-      for_each_entry_of_point(unsigned int q, const Function &f) const;
 
       std::function<dealii::Tensor<1, 3>(const dealii::Point<3> &)>
         velocity_field;
@@ -478,13 +420,6 @@ namespace meshfrac
       std::vector<Material::MaterialPointState> states;
       std::vector<double>                       plastic_increment;
       double                                    plastic_work_local = 0;
-
-      /// Per pressure point: F (face points only; the particles' is in
-      /// F_old) and the pressure of the current step.
-      std::vector<dealii::Tensor<2, 3>> F_pressure;
-      std::vector<double>               pressure_p;
-      /// Reusable gather/scatter buffer (3 per particle of a group).
-      mutable std::vector<dealii::Tensor<1, 3>> buffer;
 
       /// Accumulated wall time of start()-stop() intervals (cheaper than
       /// dealii::Timer, which also reads the CPU time, at a call per chunk).

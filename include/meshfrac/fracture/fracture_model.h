@@ -5,10 +5,10 @@
 #include <deal.II/numerics/rtree.h>
 #include <meshfrac/efg/shape_table.h>
 #include <meshfrac/efg/visibility.h>
-#include <meshfrac/efg_solid/efg_explicit_system.h>
 #include <meshfrac/fracture/bond_network.h>
 #include <meshfrac/fracture/cohesive_bonds.h>
 #include <meshfrac/fracture/crack_facet.h>
+#include <meshfrac/fracture/crackable_body.h>
 #include <meshfrac/fracture/fracture_parameters.h>
 #include <optional>
 #include <vector>
@@ -18,19 +18,19 @@ namespace meshfrac
   namespace Fracture
   {
     /**
-     * Fracture of an EFGExplicitSystem by the cracking-particle / visibility
-     * idea (physics.md section 4). Every Evaluation interval steps,
-     * evaluate() checks the criterion at the active cell quadrature points
-     * of each rank: the max principal value of the smoothed Cauchy stress
-     * (EFGExplicitSystem::smoothed_stresses(), the stress at the particles
-     * as in the paper, interpolated) reaching Critical stress factor x
-     * yield stress (or the equivalent plastic strain reaching its critical
-     * value), each point's critical value scattered by a deterministic hash
-     * of its position if asked. With a Flaw spacing, only flaws start
-     * cracks (find_flaws(): one point per cube of that side, with the
-     * scattered critical value); the other points fail at the critical
-     * value as extensions of a crack or of an initial obstacle. A failed
-     * point
+     * Fracture of a CrackableBody (the EFG solid) by the cracking-particle /
+     * visibility idea (physics.md section 4). Every Evaluation interval
+     * steps, evaluate() checks the criterion at the active points (the cell
+     * quadrature points of the EFG solid) of each rank: the max principal
+     * value of the smoothed Cauchy stress (CrackableBody::smoothed_stresses(),
+     * the stress at the particles as in the paper, interpolated) reaching
+     * Critical stress factor x yield stress (or the equivalent plastic
+     * strain reaching its critical value), each point's critical value
+     * scattered by a deterministic hash of its position if asked. With a Flaw
+     * spacing, only flaws start cracks (find_flaws(): one point per cube of
+     * that side, with the scattered critical value); the other points fail at
+     * the critical value as extensions of a crack or of an initial obstacle. A
+     * failed point
      *
      *  - is deactivated (carries no stress from then on; the particles keep
      *    their mass), and
@@ -59,21 +59,22 @@ namespace meshfrac
      * The new facets of all ranks are gathered on every rank and sorted by
      * position (the same list on any number of ranks), added to the
      * visibility, and then only the affected points are rebuilt: the
-     * system's cell and face points, attached tables (gauges, output), and
-     * the bonds, which break where a facet crosses them.
+     * body's points (CrackableBody::rebuild_near()), attached tables
+     * (gauges, output), and the bonds, which break where a facet crosses
+     * them.
      */
     class FractureModel
     {
     public:
       /**
-       * Fracture of @p system, whose shape tables use @p visibility (both
+       * Fracture of @p body, whose shape tables use @p visibility (both
        * must outlive this object). @p yield_stress scales the critical
        * stress. Builds the bond network. Collective.
        */
-      FractureModel(const FractureParameters    &parameters,
-                    double                       yield_stress,
-                    EFGSolid::EFGExplicitSystem &system,
-                    EFG::Visibility<3>          &visibility);
+      FractureModel(const FractureParameters &parameters,
+                    double                    yield_stress,
+                    CrackableBody            &body,
+                    EFG::Visibility<3>       &visibility);
 
       /// Update @p table (built on the same particles and visibility) too
       /// when cracks grow.
@@ -156,6 +157,25 @@ namespace meshfrac
 
     private:
       /**
+       * Can the criterion be met at an active point of any rank? False if a
+       * cheap bound says it cannot (then evaluate() skips the smoothing).
+       * Collective.
+       */
+      bool
+      may_meet_criterion() const;
+
+      /**
+       * This rank's candidates, the active points where the criterion is
+       * met (that can start a crack or extend one): per candidate a record
+       * of the criterion over the critical value, the facet (centre, normal
+       * from the smoothed stress, radius, tributary area), @p rank, the
+       * local point and whether it may start a crack, for the gather of
+       * evaluate(). Collective (the smoothed stress).
+       */
+      std::vector<double>
+      candidate_records(unsigned int rank) const;
+
+      /**
        * Is a failure at @p x shielded by an existing crack? The nearest
        * facet within reach (the host) decides which crack @p x would
        * extend; the facets within reach whose centres lie within their
@@ -203,7 +223,7 @@ namespace meshfrac
              std::vector<dealii::BoundingBox<3>> &regions);
 
       /// Rebuild what the facets in @p regions affect: the shape tables
-      /// (system and attached) and the bonds; with @p cohesive (and a
+      /// (the body's and attached) and the bonds; with @p cohesive (and a
       /// Fracture energy) the bonds broken now, by the facets from
       /// @p first_new_facet on, get a cohesive force.
       void
@@ -265,9 +285,9 @@ namespace meshfrac
       std::vector<double> critical_scale;
       /// With flaws, per local point 1 + s xi at a flaw, else 0 (empty
       /// without flaws).
-      std::vector<double>          flaw_scale;
-      EFGSolid::EFGExplicitSystem &system;
-      EFG::Visibility<3>          &visibility;
+      std::vector<double> flaw_scale;
+      CrackableBody      &body;
+      EFG::Visibility<3> &visibility;
       /// The obstacles before any facet (notch, pre-existing cracks).
       const unsigned int                n_initial_obstacles;
       std::vector<EFG::ShapeTable<3> *> attached;
