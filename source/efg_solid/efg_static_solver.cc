@@ -151,35 +151,63 @@ namespace meshfrac
 
 
 
-    void
-    EFGStaticSolver::assemble(TrilinosWrappers::MPI::Vector &rhs)
+    /// The element matrix and vector of one group of points (a cell or a
+    /// face) and the degrees of freedom of its particles.
+    struct EFGStaticSolver::LocalSystem
     {
-      const MPI_Comm                    comm = particle_set.get_communicator();
+      std::vector<types::global_dof_index> dofs;
+      FullMatrix<double>                   matrix;
+      Vector<double>                       rhs;
+    };
+
+
+
+    void
+    EFGStaticSolver::group_dofs(
+      const EFG::EFGValues<dim>            &values,
+      std::vector<types::global_dof_index> &dofs) const
+    {
+      dofs.clear();
+      for (const unsigned int i : values.particle_indices())
+        for (unsigned int c = 0; c < dim; ++c)
+          dofs.push_back(particle_set.dof(i, c));
+    }
+
+
+
+    void
+    EFGStaticSolver::start_local_system(const EFG::EFGValues<dim> &values,
+                                        LocalSystem               &local) const
+    {
+      group_dofs(values, local.dofs);
+      local.matrix.reinit(local.dofs.size(), local.dofs.size());
+      local.rhs.reinit(local.dofs.size());
+    }
+
+
+
+    void
+    EFGStaticSolver::initialize_matrix(EFG::EFGValues<dim> &cell_values,
+                                       EFG::EFGValues<dim> &face_values)
+    {
       TrilinosWrappers::SparsityPattern sparsity(
         particle_set.locally_owned_dofs(),
         particle_set.locally_owned_dofs(),
         particle_set.locally_relevant_dofs(),
-        comm);
-      EFG::EFGValues<dim> cell_values(cells), face_values(faces);
+        particle_set.get_communicator());
       std::vector<types::global_dof_index> dofs;
-      const auto group_dofs = [&](const EFG::EFGValues<dim> &values) {
-        dofs.clear();
-        for (const unsigned int i : values.particle_indices())
-          for (unsigned int c = 0; c < dim; ++c)
-            dofs.push_back(particle_set.dof(i, c));
-      };
       for (const auto &cell : tria.active_cell_iterators())
         if (cell->is_locally_owned())
           {
             cell_values.reinit(cell);
-            group_dofs(cell_values);
+            group_dofs(cell_values, dofs);
             constraints.add_entries_local_to_global(dofs, sparsity, false);
             for (const auto f : cell->face_indices())
               if (cell->face(f)->at_boundary() &&
                   dirichlet.count(cell->face(f)->boundary_id()))
                 {
                   face_values.reinit(cell, f);
-                  group_dofs(face_values);
+                  group_dofs(face_values, dofs);
                   constraints.add_entries_local_to_global(dofs,
                                                           sparsity,
                                                           false);
@@ -191,62 +219,151 @@ namespace meshfrac
         sparsity.add(dof, dof);
       sparsity.compress();
       matrix.reinit(sparsity);
+    }
 
-      FullMatrix<double> local_matrix;
-      Vector<double>     local_rhs;
-      const auto         start = [&](const EFG::EFGValues<dim> &values) {
-        group_dofs(values);
-        local_matrix.reinit(dofs.size(), dofs.size());
-        local_rhs.reinit(dofs.size());
-      };
-      // Traction of the displacement N_b e_j on a surface with normal n,
-      // component i.
-      const auto traction_of = [&](const Tensor<1, dim> &grad,
-                                   const unsigned int    j,
-                                   const Tensor<1, dim> &n,
-                                   const unsigned int    i) {
-        return lambda * grad[j] * n[i] +
-               mu * ((i == j ? grad * n : 0.) + grad[i] * n[j]);
-      };
 
+
+    double
+    EFGStaticSolver::traction_of(const Tensor<1, dim> &grad,
+                                 const unsigned int    j,
+                                 const Tensor<1, dim> &n,
+                                 const unsigned int    i) const
+    {
+      return lambda * grad[j] * n[i] +
+             mu * ((i == j ? grad * n : 0.) + grad[i] * n[j]);
+    }
+
+
+
+    void
+    EFGStaticSolver::assemble_cell(const EFG::EFGValues<dim> &cell_values,
+                                   LocalSystem               &local) const
+    {
+      for (unsigned int q = 0; q < cell_values.n_quadrature_points(); ++q)
+        {
+          const auto   s   = cell_values.support(q);
+          const double JxW = cell_values.JxW(q);
+          for (unsigned int a = 0; a < s.n; ++a)
+            {
+              const Tensor<1, dim> &ga = s.gradients[a];
+              for (unsigned int b = 0; b < s.n; ++b)
+                {
+                  const Tensor<1, dim> &gb = s.gradients[b];
+                  const double          gg = ga * gb;
+                  for (unsigned int i = 0; i < dim; ++i)
+                    for (unsigned int j = 0; j < dim; ++j)
+                      local.matrix(dim * s.local[a] + i,
+                                   dim * s.local[b] + j) +=
+                        (lambda * ga[i] * gb[j] +
+                         mu * (ga[j] * gb[i] + (i == j ? gg : 0.))) *
+                        JxW;
+                }
+            }
+          if (body_force)
+            {
+              const Tensor<1, dim> force =
+                body_force(cell_values.quadrature_point(q));
+              for (unsigned int a = 0; a < s.n; ++a)
+                for (unsigned int i = 0; i < dim; ++i)
+                  local.rhs(dim * s.local[a] + i) +=
+                    s.values[a] * force[i] * JxW;
+            }
+        }
+    }
+
+
+
+    void
+    EFGStaticSolver::assemble_face(const EFG::EFGValues<dim> &face_values,
+                                   const TractionFunction    *traction,
+                                   const DirichletCondition  *prescribed,
+                                   const double               penalty,
+                                   LocalSystem               &local) const
+    {
+      for (unsigned int q = 0; q < face_values.n_quadrature_points(); ++q)
+        {
+          const auto            s   = face_values.support(q);
+          const double          JxW = face_values.JxW(q);
+          const Point<dim>     &x   = face_values.quadrature_point(q);
+          const Tensor<1, dim> &n   = face_values.normal_vector(q);
+          if (traction)
+            {
+              const Tensor<1, dim> t = (*traction)(x, n);
+              for (unsigned int a = 0; a < s.n; ++a)
+                for (unsigned int i = 0; i < dim; ++i)
+                  local.rhs(dim * s.local[a] + i) += s.values[a] * t[i] * JxW;
+            }
+          if (prescribed)
+            add_nitsche_terms(s,
+                              JxW,
+                              n,
+                              prescribed->components,
+                              prescribed->value(x),
+                              penalty,
+                              local);
+        }
+    }
+
+
+
+    void
+    EFGStaticSolver::add_nitsche_terms(const EFG::PointSupport<dim> &s,
+                                       const double                  JxW,
+                                       const Tensor<1, dim>         &n,
+                                       const std::array<bool, dim>  &mask,
+                                       const Tensor<1, dim>         &g,
+                                       const double                  penalty,
+                                       LocalSystem &local) const
+    {
+      // Symmetric Nitsche on the prescribed components P:
+      //  - (v, P sigma(u) n) - (P sigma(v) n, u) + penalty (P u, v)
+      //  = - (P sigma(v) n, g) + penalty (P g, v).
+      for (unsigned int a = 0; a < s.n; ++a)
+        for (unsigned int i = 0; i < dim; ++i)
+          {
+            const unsigned int row = dim * s.local[a] + i;
+            for (unsigned int k = 0; k < dim; ++k)
+              if (mask[k])
+                local.rhs(row) -=
+                  traction_of(s.gradients[a], i, n, k) * g[k] * JxW;
+            if (mask[i])
+              local.rhs(row) += penalty * g[i] * s.values[a] * JxW;
+            for (unsigned int b = 0; b < s.n; ++b)
+              for (unsigned int j = 0; j < dim; ++j)
+                {
+                  double value = 0;
+                  if (mask[i])
+                    value -= s.values[a] * traction_of(s.gradients[b], j, n, i);
+                  if (mask[j])
+                    value -= s.values[b] * traction_of(s.gradients[a], i, n, j);
+                  if (mask[i] && i == j)
+                    value += penalty * s.values[a] * s.values[b];
+                  local.matrix(row, dim * s.local[b] + j) += value * JxW;
+                }
+          }
+    }
+
+
+
+    void
+    EFGStaticSolver::assemble(TrilinosWrappers::MPI::Vector &rhs)
+    {
+      EFG::EFGValues<dim> cell_values(cells), face_values(faces);
+      initialize_matrix(cell_values, face_values);
+      LocalSystem local;
+      const auto  add_local = [&]() {
+        constraints.distribute_local_to_global(local.matrix,
+                                               local.dofs,
+                                               matrix);
+        rhs.add(local.dofs, local.rhs);
+      };
       for (const auto &cell : tria.active_cell_iterators())
         if (cell->is_locally_owned())
           {
             cell_values.reinit(cell);
-            start(cell_values);
-            for (unsigned int q = 0; q < cell_values.n_quadrature_points(); ++q)
-              {
-                const auto   s   = cell_values.support(q);
-                const double JxW = cell_values.JxW(q);
-                for (unsigned int a = 0; a < s.n; ++a)
-                  {
-                    const Tensor<1, dim> &ga = s.gradients[a];
-                    for (unsigned int b = 0; b < s.n; ++b)
-                      {
-                        const Tensor<1, dim> &gb = s.gradients[b];
-                        const double          gg = ga * gb;
-                        for (unsigned int i = 0; i < dim; ++i)
-                          for (unsigned int j = 0; j < dim; ++j)
-                            local_matrix(dim * s.local[a] + i,
-                                         dim * s.local[b] + j) +=
-                              (lambda * ga[i] * gb[j] +
-                               mu * (ga[j] * gb[i] + (i == j ? gg : 0.))) *
-                              JxW;
-                      }
-                  }
-                if (body_force)
-                  {
-                    const Tensor<1, dim> force =
-                      body_force(cell_values.quadrature_point(q));
-                    for (unsigned int a = 0; a < s.n; ++a)
-                      for (unsigned int i = 0; i < dim; ++i)
-                        local_rhs(dim * s.local[a] + i) +=
-                          s.values[a] * force[i] * JxW;
-                  }
-              }
-            constraints.distribute_local_to_global(local_matrix, dofs, matrix);
-            rhs.add(dofs, local_rhs);
-
+            start_local_system(cell_values, local);
+            assemble_cell(cell_values, local);
+            add_local();
             for (const auto f : cell->face_indices())
               {
                 if (!cell->face(f)->at_boundary())
@@ -258,7 +375,7 @@ namespace meshfrac
                     prescribed == dirichlet.end())
                   continue;
                 face_values.reinit(cell, f);
-                start(face_values);
+                start_local_system(face_values, local);
                 // h = |K| / |F|, the cell's extent normal to the face, from
                 // the trace inequality |v|_F^2 <= C |F| / |K| |v|_K^2 (the
                 // shortest edge of a thin-wall cell, the thickness, would
@@ -267,61 +384,13 @@ namespace meshfrac
                 const double penalty =
                   parameters.nitsche_penalty * youngs_modulus *
                   cell->face(f)->measure() / cell->measure();
-                for (unsigned int q = 0; q < face_values.n_quadrature_points();
-                     ++q)
-                  {
-                    const auto            s   = face_values.support(q);
-                    const double          JxW = face_values.JxW(q);
-                    const Point<dim>     &x   = face_values.quadrature_point(q);
-                    const Tensor<1, dim> &n   = face_values.normal_vector(q);
-                    if (traction != tractions.end())
-                      {
-                        const Tensor<1, dim> t = traction->second(x, n);
-                        for (unsigned int a = 0; a < s.n; ++a)
-                          for (unsigned int i = 0; i < dim; ++i)
-                            local_rhs(dim * s.local[a] + i) +=
-                              s.values[a] * t[i] * JxW;
-                      }
-                    if (prescribed == dirichlet.end())
-                      continue;
-                    // Symmetric Nitsche on the prescribed components P:
-                    //  - (v, P sigma(u) n) - (P sigma(v) n, u) + penalty (P u,
-                    //  v) = - (P sigma(v) n, g) + penalty (P g, v).
-                    const auto          &mask = prescribed->second.components;
-                    const Tensor<1, dim> g    = prescribed->second.value(x);
-                    for (unsigned int a = 0; a < s.n; ++a)
-                      for (unsigned int i = 0; i < dim; ++i)
-                        {
-                          const unsigned int row = dim * s.local[a] + i;
-                          for (unsigned int k = 0; k < dim; ++k)
-                            if (mask[k])
-                              local_rhs(row) -=
-                                traction_of(s.gradients[a], i, n, k) * g[k] *
-                                JxW;
-                          if (mask[i])
-                            local_rhs(row) +=
-                              penalty * g[i] * s.values[a] * JxW;
-                          for (unsigned int b = 0; b < s.n; ++b)
-                            for (unsigned int j = 0; j < dim; ++j)
-                              {
-                                double value = 0;
-                                if (mask[i])
-                                  value -= s.values[a] *
-                                           traction_of(s.gradients[b], j, n, i);
-                                if (mask[j])
-                                  value -= s.values[b] *
-                                           traction_of(s.gradients[a], i, n, j);
-                                if (mask[i] && i == j)
-                                  value += penalty * s.values[a] * s.values[b];
-                                local_matrix(row, dim * s.local[b] + j) +=
-                                  value * JxW;
-                              }
-                        }
-                  }
-                constraints.distribute_local_to_global(local_matrix,
-                                                       dofs,
-                                                       matrix);
-                rhs.add(dofs, local_rhs);
+                assemble_face(
+                  face_values,
+                  traction != tractions.end() ? &traction->second : nullptr,
+                  prescribed != dirichlet.end() ? &prescribed->second : nullptr,
+                  penalty,
+                  local);
+                add_local();
               }
           }
       matrix.compress(VectorOperation::add);

@@ -211,8 +211,71 @@ namespace meshfrac
         VectorFunction        value;
       };
 
+      struct LocalSystem;
+
+      /**
+       * Assemble the stiffness matrix (with the Nitsche terms of the
+       * prescribed components) and the load vector @p rhs (body force,
+       * tractions, Nitsche terms of the prescribed values), cell by cell and
+       * boundary face by boundary face.
+       */
       void
       assemble(dealii::TrilinosWrappers::MPI::Vector &rhs);
+
+      /// The sparsity pattern of the cells' and the prescribed faces'
+      /// couplings (and every owned diagonal), and the matrix on it.
+      void
+      initialize_matrix(EFG::EFGValues<dim> &cell_values,
+                        EFG::EFGValues<dim> &face_values);
+
+      /// The degrees of freedom of the particles of the group of @p values.
+      void
+      group_dofs(const EFG::EFGValues<dim>                    &values,
+                 std::vector<dealii::types::global_dof_index> &dofs) const;
+
+      /// Zero @p local for the group of @p values (its dofs, sizes).
+      void
+      start_local_system(const EFG::EFGValues<dim> &values,
+                         LocalSystem               &local) const;
+
+      /// Component @p i of the traction on a surface with normal @p n of the
+      /// displacement N e_j with Grad N = @p grad.
+      double
+      traction_of(const dealii::Tensor<1, dim> &grad,
+                  unsigned int                  j,
+                  const dealii::Tensor<1, dim> &n,
+                  unsigned int                  i) const;
+
+      /// The stiffness and body force of the cell of @p cell_values.
+      void
+      assemble_cell(const EFG::EFGValues<dim> &cell_values,
+                    LocalSystem               &local) const;
+
+      /**
+       * The boundary terms of the face of @p face_values: the load of
+       * @p traction and the Nitsche terms of @p prescribed (either may be
+       * null), with the Nitsche penalty @p penalty.
+       */
+      void
+      assemble_face(const EFG::EFGValues<dim> &face_values,
+                    const TractionFunction    *traction,
+                    const DirichletCondition  *prescribed,
+                    double                     penalty,
+                    LocalSystem               &local) const;
+
+      /**
+       * The symmetric Nitsche terms of the components @p mask prescribed to
+       * @p g at a face point with support @p s, weight @p JxW and normal
+       * @p n, penalty @p penalty.
+       */
+      void
+      add_nitsche_terms(const EFG::PointSupport<dim> &s,
+                        double                        JxW,
+                        const dealii::Tensor<1, dim> &n,
+                        const std::array<bool, dim>  &mask,
+                        const dealii::Tensor<1, dim> &g,
+                        double                        penalty,
+                        LocalSystem                  &local) const;
 
       /// u_h and Grad u_h at point @p q of @p values.
       void
