@@ -148,10 +148,10 @@ namespace meshfrac
             obstacles);
           model->attach(gauges.shape_table());
           model->attach(solution.shape_table());
+          const auto n_bonds = model->bonds().n_bonds(); // collective
           if (root)
             {
-              out << "meshfrac: fracture: " << model->bonds().n_bonds()
-                  << " bonds";
+              out << "meshfrac: fracture: " << n_bonds << " bonds";
               if (parameters.fracture.uses_stress())
                 out << ", critical stress " << model->critical_stress()
                     << " Pa";

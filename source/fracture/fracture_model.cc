@@ -127,7 +127,7 @@ namespace meshfrac
                                  CrackableBody            &body,
                                  EFG::Visibility<3>       &visibility)
       : parameters(parameters)
-      , sigma_c(parameters.critical_stress_factor * yield_stress)
+      , sigma_c(parameters.critical_stress(yield_stress))
       , at_quadrature_points(
           parameters.criterion_stress ==
           FractureParameters::CriterionStress::quadrature_point)
