@@ -1,13 +1,15 @@
 #!/usr/bin/python3
 """Fit of the two-gamma constants of C2H4 + 3 O2 (GasParameters defaults).
 
-gamma1 = 1.341 and W1 = 31.0 g/mol are the reactant values of verification.md.
+gamma1 = 1.341 and W1 = 31.0 g/mol are the reactant values of
+doc/verification.md section 6.1.
 With constant gammas the model's U_CJ and P_CJ / p1 do not depend on p1, so no
 choice matches both table rows exactly: gamma2 and q are solved for so that
 U_CJ and P_CJ / p1 are the geometric means of the equilibrium values at 100 and
 180 kPa (this halves the relative error at both); W2 enters only T_CJ and makes
 it the geometric mean of the two equilibrium temperatures. Prints the fitted
-constants and the errors against every column of verification.md.
+constants and the errors against every column of the table of
+doc/verification.md section 6.1 (doc/theory.md section 7).
 
     /usr/bin/python3 scripts/detonation_fit_two_gamma.py
 """
@@ -16,7 +18,8 @@ from scipy.optimize import fsolve
 
 RU = 8.314462618
 GAMMA1, W1, T1 = 1.341, 0.0310, 295.0
-# p1: U_CJ [m/s], P_CJ [Pa], T_CJ [K], p3 [Pa], c3/U_CJ (verification.md)
+# p1: U_CJ [m/s], P_CJ [Pa], T_CJ [K], p3 [Pa], c3/U_CJ
+# (doc/verification.md section 6.1)
 TABLE = {100e3: (2374, 3.378e6, 3934, 1.247e6, 0.507),
          180e3: (2402, 6.215e6, 4063, 2.290e6, 0.507)}
 

@@ -79,7 +79,7 @@ def read_gas(filename):
 
 
 def taylor_zeldovich(x, t, s, gamma):
-    """Taylor-Zeldovich wall pressure (verification.md) from the CJ values of a summary.json."""
+    """Taylor-Zeldovich wall pressure (doc/theory.md section 5.3) from the CJ values of a summary.json."""
     c3, u, p3 = s["taylor_plateau_sound_speed"], s["cj_velocity"], s["taylor_plateau_pressure"]
     ratio = 1 - (gamma - 1) / (gamma + 1) * (1 - np.maximum(x / (c3 * t), 1))
     return np.where(x > u * t, np.nan, p3 * ratio**(2 * gamma / (gamma - 1)))

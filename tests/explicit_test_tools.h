@@ -78,7 +78,7 @@ namespace meshfrac_test
    * Period of the breathing (n = 0) mode of the tube of
    * tube_section_input() (elastic Al: E = 69 GPa, rho = 2719, nu = 0.33; mean
    * radius R = 20.205 mm) with fixed ends: 2 pi R / sqrt(E / (rho (1 -
-   * nu^2))) = 23.8 us (verification.md, "Elastic tube (dynamic)").
+   * nu^2))) = 23.8 us (doc/verification.md section 3.1).
    */
   inline double
   axially_fixed_breathing_period()

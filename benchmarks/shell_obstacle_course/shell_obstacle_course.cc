@@ -1,8 +1,7 @@
-// Convergence of the MITC4 shell on the obstacle course (verification.md,
-// "Shell obstacle course"): prints the markdown table of doc/shell.md -
-// each problem on n x n meshes of its symmetric part, the value, the
-// reference and the relative error. Runs on any number of MPI ranks (the
-// same numbers).
+// Convergence of the MITC4 shell on the obstacle course (doc/verification.md
+// section 5): prints the markdown table of doc/shell.md - each problem on n x n
+// meshes of its symmetric part, the value, the reference and the relative
+// error. Runs on any number of MPI ranks (the same numbers).
 //
 //   cmake -S . -B build -DMESHFRAC_BENCHMARKS=ON
 //   cmake --build build --target meshfrac-benchmark-shell-obstacle-course

@@ -347,11 +347,11 @@ namespace meshfrac
     bool
     FractureModel::may_meet_criterion() const
     {
-      // The crack plane, and by default the stress criterion (physics.md:
-      // the stress at the particles), use the smoothed stress: at the
-      // quadrature points around a crack tip the raw stress has its maximum
-      // off the crack's plane and principal directions tilted by the tip
-      // field (by up to 60 degrees). With Criterion stress = quadrature
+      // The crack plane, and by default the stress criterion (doc/theory.md
+      // section 4.1: the stress at the particles), use the smoothed stress:
+      // at the quadrature points around a crack tip the raw stress has its
+      // maximum off the crack's plane and principal directions tilted by the
+      // tip field (by up to 60 degrees). With Criterion stress = quadrature
       // point the criterion reads the raw stress. The smoothed stress is
       // (nearly: the MLS functions are almost non-negative) a convex
       // combination of the raw stresses, so its max principal value cannot

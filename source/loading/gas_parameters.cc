@@ -25,7 +25,8 @@ namespace meshfrac
                           format_number(defaults.reactant_gamma),
                           Double(1),
                           "Ratio of specific heats gamma1 of the reactants "
-                          "(C2H4 + 3 O2: 1.341, verification.md).");
+                          "(C2H4 + 3 O2: 1.341, doc/verification.md "
+                          "section 6.1).");
         prm.declare_entry("Reactant molar mass",
                           format_number(defaults.reactant_molar_mass),
                           Double(0),

@@ -75,7 +75,8 @@ namespace meshfrac
           Double(),
           "epsdot0 of the power law [1/s]. Not in the paper, which calls g "
           "the stress-strain curve measured at quasi-static rate: default "
-          "1e-3 1/s, the usual quasi-static tensile test rate (physics.md).");
+          "1e-3 1/s, the usual quasi-static tensile test rate "
+          "(doc/theory.md section 3.3).");
         prm.declare_entry(
           "Thermal softening delta",
           "0.8",
@@ -83,20 +84,22 @@ namespace meshfrac
           "delta of the thermal softening factor 1 - delta (exp((T - "
           "T0)/kappa) - 1). Not in the paper: default 0.8, the value of Zhou, "
           "Ravichandran and Rosakis (JMPS 44, 1996) for their C-300 steel "
-          "(physics.md); 0 leaves the softening to sigma0(T) alone.");
+          "(doc/theory.md section 3.3); 0 leaves the softening to sigma0(T) "
+          "alone.");
         prm.declare_entry("Thermal softening kappa",
                           "500",
                           Double(),
                           "kappa of the thermal softening factor [K]. Not in "
                           "the paper: default 500 K, the value of Zhou et al. "
-                          "(1996) for C-300 steel (physics.md).");
+                          "(1996) for C-300 steel (doc/theory.md "
+                          "section 3.3).");
         prm.declare_entry(
           "Reference temperature",
           "293",
           Double(),
           "T0 [K], the temperature at which E0, nu0, sigma0 and alpha0 hold "
           "and the origin of dT = T - T0 in paper eq. 18. Not in the paper: "
-          "room temperature, 293 K (physics.md).");
+          "room temperature, 293 K (doc/theory.md section 3.3).");
         prm.declare_entry("Initial temperature",
                           "293",
                           Double(),

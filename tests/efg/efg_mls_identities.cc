@@ -1,7 +1,7 @@
 // MLS shape functions on an irregular particle cloud: partition of unity,
-// linear reproduction and the two gradient identities (verification.md,
-// "Meshfree approximation") at every cell and boundary-face quadrature
-// point, and the particle volumes partition the material volume.
+// linear reproduction and the two gradient identities (doc/verification.md
+// section 4.1) at every cell and boundary-face quadrature point, and the
+// particle volumes partition the material volume.
 //
 // Cloud: the vertices of a 6 x 5 x 4 box mesh of [0,1.2] x [0,1] x [0,0.8]
 // (h = 0.2), interior particles moved by up to 0.3 h in each direction,
@@ -11,7 +11,8 @@
 // basis; in floating point the error is ~ n_support * eps / rcond(A) on the
 // scaled basis. With ~50 particles and rcond >= 1e-3 (reported) that is
 // ~ 1e-11 in the worst case; observed 1e-15 .. 1e-14 (printed on stdout). We
-// require 1e-12 (relative: the box has size ~1), as verification.md asks.
+// require 1e-12 (relative: the box has size ~1), as doc/verification.md
+// section 4.1 asks.
 // Gradients are O(1/r), r the support radius: the gradient identities are made
 // relative by r (and the second by r / box length, its natural unit).
 

@@ -1,7 +1,7 @@
-// Patch test on an irregular particle cloud (verification.md): the linear
-// field u = G x + c with a constant, non-symmetric G is prescribed on the
-// whole boundary of [0,1]^3 (Nitsche), no body force. Linear MLS reproduce
-// u exactly, so the discrete solution would be exact with exact
+// Patch test on an irregular particle cloud (doc/verification.md section 4.2):
+// the linear field u = G x + c with a constant, non-symmetric G is prescribed
+// on the whole boundary of [0,1]^3 (Nitsche), no body force. Linear MLS
+// reproduce u exactly, so the discrete solution would be exact with exact
 // integration; Gauss integration of the rational MLS functions leaves an
 // error that must decrease with the quadrature order. Cloud: vertices of a
 // 5^3 mesh, interior particles moved by up to 0.3 h, support factor 2.

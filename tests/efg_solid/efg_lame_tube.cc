@@ -1,5 +1,5 @@
 // Thick-walled tube under internal pressure, open ends (Lame,
-// verification.md "Elastic tube (static)"), with EFG on the gmsh tube
+// doc/verification.md section 2.1), with EFG on the gmsh tube
 // without notch: radial displacement and hoop stress at mid-wall within 1%.
 //
 // Tube: r_o = 20.65 mm, wall 4 mm (b/a = 1.24, so the hoop stress varies by

@@ -6,10 +6,10 @@
 // Particles on the vertices of n^3 cells, n = 4, 6, 8, 12 (h = 1/n), support
 // factor 2, 2x2x2 Gauss points per cell; errors with 4x4x4 points.
 //
-// Expected (verification.md, linear basis): L2 error ~ h^2, energy error
-// ~ h. Accepted: observed rates between successive clouds within
-// [1.7, 2.5] (L2) and [0.85, 1.4] (energy) for every step (observed:
-// L2 2.29, 2.24, 2.15, energy 1.34, 1.31, 1.26, approaching 2 and 1) - the
+// Expected (doc/verification.md section 4.3, linear basis): L2 error ~ h^2,
+// energy error ~ h. Accepted: observed rates between successive clouds within
+// [1.7, 2.5] (L2) and [0.85, 1.4] (energy) for every step (observed: L2 2.29,
+// 2.24, 2.15, energy 1.34, 1.31, 1.26, approaching 2 and 1) - the
 // pre-asymptotic range of MLS with a support of 2 h on coarse clouds is wide,
 // and a lost order (rate 1 for L2, 0 for energy) would fall far outside.
 

@@ -2,8 +2,8 @@
 // static) on a 10 mm section of the experiment's unnotched tube (OD 41.3 mm,
 // wall 0.89 mm, 2 cells through the wall, 1 mm cells) under an internal
 // pressure of 1 MPa, open free ends: the true hoop strain of gauges.csv at
-// four mid-wall gauges against the Lame solution (verification.md "Elastic
-// tube (static)"): eps = ln(1 + u_r(r_m) / r_m), which is ln|F e_theta| of
+// four mid-wall gauges against the Lame solution (doc/verification.md
+// section 2.1): eps = ln(1 + u_r(r_m) / r_m), which is ln|F e_theta| of
 // the axisymmetric Lame field exactly.
 //
 // Tolerance 1% (the issue's). Error budget: the faceted circles (chord angle

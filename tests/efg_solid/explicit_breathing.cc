@@ -1,15 +1,15 @@
 // Breathing (n = 0) mode of an unnotched, axially fixed tube under a
-// suddenly applied internal pressure (verification.md, "Elastic tube
-// (dynamic)"), run through Simulation like the executable, and read back
-// from gauges.csv and statistics.csv:
+// suddenly applied internal pressure (doc/verification.md sections 3.1 and
+// 3.2), run through Simulation like the executable, and read back from
+// gauges.csv and statistics.csv:
 //
 // - frequency within 2% of f = (1 / 2 pi R) sqrt(E / (rho (1 - nu^2))) (the
 //   fixed ends suppress the axial strain: plane strain along the axis), from
 //   the upward crossings of the mean hoop strain over 3 periods;
 // - peak hoop strain within 5% of 2 (1 - nu^2) p R / (E h): twice the static
-//   hoop strain of the axially fixed thin tube (the 2 p R / (E h) of
-//   verification.md is the free-ends value; (1 - nu^2) = 0.89 is the
-//   plane-strain factor). 5%: the 64-sided polygonal wall, the thick-wall
+//   hoop strain of the axially fixed thin tube (2 p R / (E h) is the
+//   free-ends value, doc/verification.md section 3.2; (1 - nu^2) = 0.89 is
+//   the plane-strain factor). 5%: the 64-sided polygonal wall, the thick-wall
 //   (Lame) correction of order h / 2R ~ 2% and the sampling of the peak at
 //   the time step (~1/600 of a period) together stay below that;
 // - energy: |kinetic + internal - external| stays below 0.5% of the peak

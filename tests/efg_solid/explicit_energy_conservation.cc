@@ -7,8 +7,7 @@
 // wall, 1365 particles on the mesh vertices), elastic, axially fixed ends, an
 // internal pressure of 1 MPa applied suddenly (Ramp time = 0), no damping.
 // The run lasts 10 breathing periods, T = 2 pi R / sqrt(E / (rho (1 -
-// nu^2))) = 23.8 us (verification.md, "Elastic tube (dynamic)"), about 6,600
-// steps.
+// nu^2))) = 23.8 us (doc/verification.md section 3.1), about 6,600 steps.
 //
 // Checked, from statistics.csv (a row every step): the largest
 // |kinetic + internal - external| over all rows, divided by the peak energy

@@ -5,12 +5,11 @@
 // response to a linear ramp of duration T_r leaves a free oscillation of
 // relative amplitude |sin(omega T_r / 2)| / (omega T_r / 2), which vanishes
 // for T_r = 4 T; the mean of the hoop strain over the last period must be
-// within 2% of the Lame value at the mid-wall radius (verification.md,
-// "Elastic tube (static)"): eps_theta(r) = ((1 - nu) A + (1 + nu) A b^2 /
-// r^2) / E, A = p a^2 / (b^2 - a^2). 2%: the discretisation error of the
-// radial displacement with 2 cells (3 particle layers) through the wall
-// and the 64-sided polygon, observed below 1%. Same output on 1 and 2
-// ranks.
+// within 2% of the Lame value at the mid-wall radius (doc/verification.md
+// section 2.1): eps_theta(r) = ((1 - nu) A + (1 + nu) A b^2 / r^2) / E,
+// A = p a^2 / (b^2 - a^2). 2%: the discretisation error of the radial
+// displacement with 2 cells (3 particle layers) through the wall and the
+// 64-sided polygon, observed below 1%. Same output on 1 and 2 ranks.
 
 #include "explicit_test_tools.h"
 #include "tests.h"

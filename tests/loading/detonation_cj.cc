@@ -1,6 +1,6 @@
 // CJ state of the default two-gamma model of C2H4 + 3 O2 against the
-// equilibrium values of verification.md (GRI-Mech 3.0) at 100 and 180 kPa:
-// U_CJ and P_CJ within 1.5% (the requirement; the fit of
+// equilibrium values of doc/verification.md section 6.1 (GRI-Mech 3.0) at 100
+// and 180 kPa: U_CJ and P_CJ within 1.5% (the requirement; the fit of
 // GasParameters gives +-0.6% and +-1.1%: a constant-gamma model cannot follow
 // the pressure dependence of dissociation, so the fit splits the 1.2% and 2.2%
 // spreads of the table), p3/P_CJ and c3/U_CJ within 2%. T_CJ is printed, not

@@ -16,7 +16,8 @@
 //    (1e4/1e-3)^(1e-5) - 1 = 1.6e-4; checked to 2e-5 (the same
 //    arguments as above).
 // 3. The J2 model itself flows at tau = g(epsbar) (the test evaluates g from
-//    the formula of physics.md): to 1e-9, the accuracy of its return.
+//    the formula of doc/theory.md section 3.2): to 1e-9, the accuracy of
+//    its return.
 
 #include "material_reference.h"
 #include "tests.h"

@@ -1,11 +1,11 @@
 #ifndef meshfrac_tests_material_reference_h
 #define meshfrac_tests_material_reference_h
 
-// An independent reference for the material tests: the scalar equations of
-// the Zhou model in uniaxial stress at a constant true strain rate
-// (physics.md section 3), written out again here (they do not call the
-// library's model) and integrated by an adaptive Dormand-Prince RK45 method
-// with a tight tolerance.
+// An independent reference for the material tests: the scalar equations of the
+// Zhou model in uniaxial stress at a constant true strain rate (doc/theory.md
+// sections 3.1 and 3.2), written out again here (they do not call the library's
+// model) and integrated by an adaptive Dormand-Prince RK45 method with a tight
+// tolerance.
 //
 // In uniaxial stress along e1 without spin, W = 0, tau = diag(tau, 0, 0),
 // sigmabar = tau, D_vp,11 = epsbar_dot, and the lateral condition
@@ -35,7 +35,8 @@ namespace meshfrac_test
     double temperature;
   };
 
-  /// g(epsbar, T) of the Zhou model, written out from physics.md.
+  /// g(epsbar, T) of the Zhou model, written out from doc/theory.md
+  /// section 3.2.
   inline double
   flow_stress(const meshfrac::Material::MaterialParameters &p,
               const double                                  epsbar,

@@ -13,9 +13,9 @@
 // against 6.8 MPa, 1e-9).
 //
 // The dilatational wave speed sqrt(E (1 - nu) / (rho (1 + nu) (1 - 2 nu)))
-// is 6132 m/s at T0 (physics.md) and follows E(T), nu(T): checked to 1e-12
-// against the formula evaluated here, and to 0.5 m/s against the value of
-// physics.md.
+// is 6132 m/s at T0 (doc/theory.md section 3.5) and follows E(T), nu(T):
+// checked to 1e-12 against the formula evaluated here, and to 0.5 m/s
+// against the value of doc/theory.md section 3.5.
 
 #include "tests.h"
 

@@ -7,10 +7,10 @@
 // gauge "mid"):
 //
 // - frequency within 2% of f = (1 / 2 pi R) sqrt(E / (rho (1 - nu^2)))
-//   (verification.md; fixed ends: plane strain along the axis), from the
-//   upward crossings of the mean hoop strain over 3 periods. The rotary
-//   inertia is not scaled, and a uniform breathing state has no rotation,
-//   so only the translational mass enters;
+//   (doc/verification.md section 3.1; fixed ends: plane strain along the
+//   axis), from the upward crossings of the mean hoop strain over 3
+//   periods. The rotary inertia is not scaled, and a uniform breathing
+//   state has no rotation, so only the translational mass enters;
 // - peak hoop strain within 5% of 2 (1 - nu^2) p R / (E h) (twice the
 //   static hoop strain of the axially fixed thin tube), and within 1% of
 //   2 (1 - nu^2) p r_i / (E h): the shell carries the pressure's resultant

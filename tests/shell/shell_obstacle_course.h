@@ -25,7 +25,7 @@ namespace meshfrac_test
 
     /**
      * The result of one obstacle-course problem: the checked displacement,
-     * its published reference (verification.md, "Shell obstacle course")
+     * its published reference (doc/verification.md section 5)
      * and the size of the discretisation.
      */
     struct ObstacleResult

@@ -1,5 +1,5 @@
-// Pinched cylinder with rigid end diaphragms (verification.md, "Shell
-// obstacle course"): the radial displacement under the unit load against
+// Pinched cylinder with rigid end diaphragms (doc/verification.md section
+// 5.2): the radial displacement under the unit load against
 // 1.8248e-5, on one octant.
 //
 // Tolerance 2% (the issue's) at 32 x 32: this bending-dominated problem

@@ -1,5 +1,5 @@
-// Pinched hemisphere with an 18 degree hole (verification.md, "Shell
-// obstacle course"): the displacement under an outward load along it
+// Pinched hemisphere with an 18 degree hole (doc/verification.md section
+// 5.3): the displacement under an outward load along it
 // against 0.094, on one quarter.
 //
 // Tolerance 2% (the issue's) at 16 x 16 (measured -1.5% at 8 x 8, -1.0% at

@@ -2,7 +2,7 @@
 // 16 x 16 mesh, E = 1e6, nu = 0.3), simply supported (hard: w = 0 and the
 // twist rotation fixed) and clamped, at a/t = 10, 100, 1000: the centre
 // deflection in units of q a^4 / D against Kirchhoff's 0.00406 and 0.00126
-// (verification.md).
+// (doc/verification.md section 5.4).
 //
 // Tolerance 1% at a/t = 1000 (the issue's): a locking-free element keeps
 // the thin-plate limit on this mesh; a locking one (pure displacement

@@ -3,9 +3,9 @@
 // fixed ends, elastic), no pressure, every mid-surface vertex started at
 // v0 = 1 m/s away from the axis. The section breathes freely: with the
 // breathing frequency omega = 2 pi / T of the axially fixed tube
-// (verification.md, axially_fixed_breathing_period()) the radius moves as
-// u_r(t) = (v0 / omega) sin(omega t), so the hoop strain at the gauge is
-// (v0 / (omega R)) sin(omega t). Checks, read back from gauges.csv and
+// (doc/verification.md section 3.1, axially_fixed_breathing_period()) the
+// radius moves as u_r(t) = (v0 / omega) sin(omega t), so the hoop strain at the
+// gauge is (v0 / (omega R)) sin(omega t). Checks, read back from gauges.csv and
 // statistics.csv over 3.3 periods:
 //
 // - frequency within 1% of 1 / T (upward crossings of the mean; the

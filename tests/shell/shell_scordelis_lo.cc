@@ -1,5 +1,5 @@
-// Scordelis-Lo roof with the MITC4 shell (verification.md, "Shell obstacle
-// course"): the vertical displacement at the middle of the free edge
+// Scordelis-Lo roof with the MITC4 shell (doc/verification.md section
+// 5.1): the vertical displacement at the middle of the free edge
 // against 0.3024, on a quarter of the roof.
 //
 // Tolerance 2% (the issue's) at 16 x 16: the MITC4 element converges on

@@ -2,7 +2,7 @@
 // write_mid_surface_mesh, no notch; OD 41.3 mm, wall 0.89 mm, 40 mm long,
 // 2 mm cells; exact radial directors) under a static pressure p = 1 MPa on
 // the mid-surface: the true hoop strain ln|F e_theta| at mid-length at four
-// angles against the membrane solution (verification.md, thin wall):
+// angles against the membrane solution (doc/verification.md section 2.2):
 //
 //  - free ends (axial displacement held at the ignition end only):
 //    eps = p R / (E h), R the mid-surface radius;

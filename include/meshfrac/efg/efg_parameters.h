@@ -38,7 +38,8 @@ namespace meshfrac
       static const ChoiceNames<Integration> &
       integration_names();
 
-      /// Support radius = factor x local particle spacing (physics.md 2).
+      /// Support radius = factor x local particle spacing (doc/theory.md
+      /// section 2.3).
       double            support_factor     = 2.0;
       ParticlePlacement particle_placement = ParticlePlacement::mesh_vertices;
       /// Gauss points per direction on the background cells and faces.

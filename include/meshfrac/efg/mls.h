@@ -10,7 +10,7 @@ namespace meshfrac
   {
     /**
      * Quartic spline weight w(s) = 1 - 6 s^2 + 8 s^3 - 3 s^4 for s < 1, zero
-     * otherwise (physics.md 2). C^2 at s = 0 and C^1 at s = 1.
+     * otherwise (doc/theory.md section 2.2). C^2 at s = 0 and C^1 at s = 1.
      */
     inline double
     quartic_spline(const double s)

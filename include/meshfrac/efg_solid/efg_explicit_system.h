@@ -30,8 +30,8 @@ namespace meshfrac
   {
     /**
      * The total-Lagrangian EFG discretisation of the solid tube as an
-     * ExplicitSystem (physics.md 1, 2): three displacement coefficients per
-     * particle in a ghosted TimeIntegration::DistributedVector
+     * ExplicitSystem (doc/theory.md sections 1 and 2): three displacement
+     * coefficients per particle in a ghosted TimeIntegration::DistributedVector
      * (ParticleCoefficients), row-sum lumped mass M_I = rho0 sum_q N_I(X_q)
      * JxW_q, and per step
      *

@@ -21,8 +21,8 @@ namespace meshfrac
   {
     /**
      * The pressure of a PressureHistory on the inner surface (boundary id
-     * inner_surface) of the EFG solid as a follower load (physics.md 2):
-     * at every pressure point
+     * inner_surface) of the EFG solid as a follower load (doc/theory.md section
+     * 5.5): at every pressure point
      *
      *   t dA = -p J F^-T N dA0
      *

@@ -19,7 +19,7 @@ namespace meshfrac
   {
     /**
      * Fracture of a CrackableBody (the EFG solid) by the cracking-particle /
-     * visibility idea (physics.md section 4). Every Evaluation interval
+     * visibility idea (doc/theory.md section 4). Every Evaluation interval
      * steps, evaluate() checks the criterion at the active points (the cell
      * quadrature points of the EFG solid) of each rank: the max principal
      * value of the smoothed Cauchy stress (CrackableBody::smoothed_stresses(),

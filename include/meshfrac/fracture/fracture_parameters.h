@@ -10,7 +10,7 @@ namespace meshfrac
   {
     /**
      * Subsection Fracture: bond breaking where a failure criterion is met
-     * (physics.md section 4), with crack facets cutting the shape functions
+     * (doc/theory.md section 4), with crack facets cutting the shape functions
      * through the visibility criterion.
      */
     struct FractureParameters

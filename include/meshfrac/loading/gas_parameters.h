@@ -19,13 +19,13 @@ namespace meshfrac
      * of the Taylor wave and of the pressure table.
      *
      * The defaults describe stoichiometric C2H4 + 3 O2 at 100 kPa and 295 K.
-     * gamma1 and W1 are the values of verification.md; gamma2, W2 and q are
-     * fitted (scripts/detonation_fit_two_gamma.py, doc/detonation.md): with
-     * constant gammas the model's U_CJ and P_CJ / p1 do not depend on p1, so
-     * gamma2 and q make U_CJ and P_CJ / p1 the geometric means of the
-     * equilibrium values at 100 and 180 kPa (errors +-0.6% and +-1.1%), and
-     * W2, which enters only T_CJ, makes T_CJ the geometric mean of the two
-     * equilibrium temperatures.
+     * gamma1 and W1 are the reference values of doc/verification.md section
+     * 6.1; gamma2, W2 and q are fitted (scripts/detonation_fit_two_gamma.py,
+     * doc/detonation.md): with constant gammas the model's U_CJ and P_CJ / p1
+     * do not depend on p1, so gamma2 and q make U_CJ and P_CJ / p1 the
+     * geometric means of the equilibrium values at 100 and 180 kPa (errors
+     * +-0.6% and +-1.1%), and W2, which enters only T_CJ, makes T_CJ the
+     * geometric mean of the two equilibrium temperatures.
      */
     struct GasParameters
     {

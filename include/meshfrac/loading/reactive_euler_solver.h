@@ -54,7 +54,7 @@ namespace meshfrac
       programmed_burn,
       /**
        * One-step Arrhenius kinetics Psi = -k rho Y exp(-Ea rho / p)
-       * (physics.md section 5; Ea [J/kg], k [1/s]), integrated exactly
+       * (doc/theory.md section 5.4; Ea [J/kg], k [1/s]), integrated exactly
        * over a step at frozen temperature.
        */
       arrhenius

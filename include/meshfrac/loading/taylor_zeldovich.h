@@ -9,8 +9,8 @@ namespace meshfrac
   {
     /**
      * The Taylor-Zeldovich similarity flow behind a CJ detonation started at
-     * the closed end x = 0 of a tube at t = 0 (verification.md): the gas at
-     * rest ahead of the front x > U_CJ t, a centred expansion fan
+     * the closed end x = 0 of a tube at t = 0 (doc/theory.md section 5.3): the
+     * gas at rest ahead of the front x > U_CJ t, a centred expansion fan
      * c3 t <= x <= U_CJ t in which
      *
      *   u = 2/(gamma+1) (x/t - c3),   c = c3 + (gamma-1)/(gamma+1) (x/t - c3),

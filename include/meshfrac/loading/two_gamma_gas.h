@@ -113,7 +113,7 @@ namespace meshfrac
        *   K = gamma2^2 / (2 (gamma2^2 - 1)),
        *
        * whose larger root is the detonation. The plateau follows from
-       * Taylor-Zeldovich (verification.md): c3 = (gamma+1)/2 c_CJ -
+       * Taylor-Zeldovich (doc/theory.md section 5.3): c3 = (gamma+1)/2 c_CJ -
        * (gamma-1)/2 U_CJ and p3 = P_CJ (c3/c_CJ)^(2 gamma/(gamma-1)).
        */
       CJState

@@ -8,7 +8,8 @@ namespace meshfrac
   namespace Material
   {
     /**
-     * The quasi-static flow stress of the Zhou model (physics.md section 3),
+     * The quasi-static flow stress of the Zhou model
+     * (doc/theory.md section 3.2),
      *
      *     g(epsbar, T) = sigma0(T) (1 + epsbar/eps0)^N
      *                    (1 - delta (exp((T - T0)/kappa) - 1)),

@@ -29,7 +29,7 @@ namespace meshfrac
 
     /**
      * Isotropic thermo-hypoelasticity in the Jaumann rate of the Kirchhoff
-     * stress with von Mises (J2) plastic flow (physics.md section 3):
+     * stress with von Mises (J2) plastic flow (doc/theory.md section 3.1):
      *
      *     tau_dot - W tau + tau W = C(T) : (D - D_vp - alpha(T) T_dot I),
      *     D_vp = (3/2) (epsbar_dot / sigmabar) s,

@@ -11,9 +11,9 @@ namespace meshfrac
   {
     /**
      * Subsection Material: the bulk constitutive model and its constants
-     * (physics.md section 3; defaults are Al 6061-T6). The entries document
-     * where each default comes from; the constants that the paper does not
-     * give are listed in doc/material.md.
+     * (doc/theory.md section 3.3; defaults are Al 6061-T6). The entries
+     * document where each default comes from; the constants that the paper does
+     * not give are listed in doc/material.md.
      */
     struct MaterialParameters
     {

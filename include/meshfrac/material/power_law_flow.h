@@ -14,7 +14,7 @@ namespace meshfrac
      *     epsbar_dot = epsdot0 (sigmabar / g(epsbar, T))^m,
      *
      * integrated by backward Euler (an implicit radial return on the power
-     * law, physics.md section 3): with x = Delta epsbar and the trial
+     * law, doc/theory.md section 3.4): with x = Delta epsbar and the trial
      * equivalent stress sigmabar_tr,
      *
      *     sigmabar_tr - 3 G x = g(epsbar_n + x, T) (x / (epsdot0 dt))^(1/m).

@@ -9,7 +9,7 @@ namespace meshfrac
   {
     /**
      * The temperature-dependent isotropic elastic constants of paper eq. 18
-     * (physics.md section 3), dT = T - T0:
+     * (doc/theory.md section 3.2), dT = T - T0:
      *
      *     E(T)     = E0 - c1 dT - c2 dT^2
      *     nu(T)    = nu0 + c dT

@@ -13,7 +13,7 @@ namespace meshfrac
      */
     struct ExplicitDynamicsParameters
     {
-      /// dt = Courant factor x min(h) / c_d (physics.md 1).
+      /// dt = Courant factor x min(h) / c_d (doc/theory.md section 1.4).
       double courant_factor = 0.5;
       /// The run stops when the relative energy balance error exceeds this.
       double energy_error_limit = 0.05;
