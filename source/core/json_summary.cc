@@ -70,6 +70,17 @@ namespace meshfrac
 
 
   void
+  JsonSummary::set(const std::string &key, const std::vector<double> &values)
+  {
+    std::string json = "[";
+    for (unsigned int k = 0; k < values.size(); ++k)
+      json += (k > 0 ? ", " : "") + number(values[k]);
+    set_raw(key, json + "]");
+  }
+
+
+
+  void
   JsonSummary::set(const std::string &key, const std::int64_t value)
   {
     set_raw(key, std::to_string(value));

@@ -7,9 +7,11 @@
 #include <meshfrac/efg_solid/efg_explicit_system.h>
 #include <meshfrac/efg_solid/efg_gauge_probes.h>
 #include <meshfrac/fracture/crack_statistics.h>
+#include <meshfrac/fracture/crack_tip_criterion.h>
 #include <meshfrac/fracture/fracture_model.h>
 #include <meshfrac/loading/radial_velocity.h>
 #include <meshfrac/postprocess/crack_output.h>
+#include <meshfrac/postprocess/csv_writer.h>
 #include <meshfrac/postprocess/patch_series.h>
 #include <meshfrac/postprocess/strain_gauges.h>
 #include <meshfrac/time_integration/explicit_loop.h>
@@ -95,6 +97,44 @@ namespace meshfrac
 
 
 
+      /// The Rayleigh wave speed of @p material in a thin wall (plane
+      /// stress) at its reference moduli [m/s].
+      double
+      plane_stress_rayleigh_speed(const Material::MaterialParameters &material)
+      {
+        const double E = material.youngs_modulus, nu = material.poissons_ratio,
+                     rho = material.density;
+        return Fracture::rayleigh_wave_speed(
+          std::sqrt(E / (rho * (1 - nu * nu))),
+          std::sqrt(E / (2 * (1 + nu) * rho)));
+      }
+
+
+
+      /**
+       * The crack-tip model's start in the tube of @p parameters: the wall's
+       * mid-surface and the notch, whose ends are the tips. Its ligament is
+       * not cut: the criterion at the points breaks it.
+       */
+      Fracture::CrackTipSetup
+      tube_crack_tips(const Parameters &parameters)
+      {
+        const auto             &geometry = parameters.geometry;
+        Fracture::CrackTipSetup setup;
+        setup.surface = Fracture::MidSurface::cylinder(geometry.inner_radius(),
+                                                       geometry.outer_radius());
+        const double r =
+          0.5 * (geometry.inner_radius() + geometry.outer_radius());
+        setup.cracks.push_back({{Point<3>(geometry.notch_start(), r, 0),
+                                 Point<3>(geometry.notch_end(), r, 0)},
+                                true,
+                                false});
+        setup.rayleigh_speed = plane_stress_rayleigh_speed(parameters.material);
+        return setup;
+      }
+
+
+
       /**
        * The fracture model of a run (Fracture/Enable) and what it records:
        * the crack columns of statistics.csv, the largest values of the
@@ -141,23 +181,39 @@ namespace meshfrac
                                    0.5 * geometry.tube_length;
           if (!parameters.fracture.enable)
             return;
+          const bool with_tips =
+            geometry.has_notch() &&
+            parameters.fracture.propagation ==
+              Fracture::FractureParameters::Propagation::crack_tip_opening_angle;
+          const Fracture::CrackTipSetup tips = tube_crack_tips(parameters);
           model = std::make_unique<Fracture::FractureModel>(
             parameters.fracture,
             parameters.material.yield_stress,
             system,
-            obstacles);
+            obstacles,
+            with_tips ? &tips : nullptr);
+          if (model->crack_tips())
+            tip_file = std::make_unique<Postprocess::CsvWriter>(
+              directory + "/crack_tips.csv",
+              std::vector<std::string>{"time", "tip", "x", "angle", "speed"},
+              system.particles().get_communicator());
           model->attach(gauges.shape_table());
           model->attach(solution.shape_table());
+          const auto n_bonds = model->bonds().n_bonds(); // collective
           if (root)
             {
-              out << "meshfrac: fracture: " << model->bonds().n_bonds()
-                  << " bonds";
+              out << "meshfrac: fracture: " << n_bonds << " bonds";
               if (parameters.fracture.uses_stress())
                 out << ", critical stress " << model->critical_stress()
                     << " Pa";
               if (parameters.fracture.uses_plastic_strain())
                 out << ", critical plastic strain "
                     << parameters.fracture.critical_plastic_strain;
+              if (const auto *tips = model->crack_tips())
+                out << "; " << tips->cracks().tips().size()
+                    << " crack tips, segments of "
+                    << tips->cracks().segment_length() << " m, speed limit "
+                    << tips->maximum_speed() << " m/s";
               out << '\n';
             }
         }
@@ -167,6 +223,7 @@ namespace meshfrac
         void
         after_step(const CentralDifference::StepInfo &info)
         {
+          last_time = info.time;
           if (!model)
             return;
           const bool first = model->facets().empty();
@@ -195,6 +252,7 @@ namespace meshfrac
           crack        = Fracture::CrackStatistics::measure(model->facets(),
                                                      notch_start,
                                                      notch_end);
+          record_speeds();
           columns.broken_bonds = broken_bonds;
           columns.fragments    = fragments;
           columns.values       = {double(model->facets().size()),
@@ -204,6 +262,45 @@ namespace meshfrac
                                   crack.angle_degrees,
                                   model->dissipated_energy()};
           return columns;
+        }
+
+        /**
+         * At a statistics row: the speeds of the crack fronts (of the
+         * facets' axial reach, upstream and downstream) and of the tips
+         * since the last row; the rows of crack_tips.csv.
+         */
+        void
+        record_speeds()
+        {
+          const double interval = last_time - last_row_time;
+          if (interval > 0)
+            max_speed = std::max(
+              {max_speed,
+               (crack.upstream - last_crack.upstream) / interval,
+               (crack.downstream - last_crack.downstream) / interval});
+          last_crack = crack;
+          if (const auto *tips = model->crack_tips())
+            {
+              const auto &all = tips->cracks().tips();
+              grown_at_last_row.resize(all.size(), 0.);
+              for (unsigned int t = 0; t < all.size(); ++t)
+                {
+                  const double speed =
+                    interval > 0 ?
+                      (all[t].grown - grown_at_last_row[t]) / interval :
+                      0.;
+                  grown_at_last_row[t] = all[t].grown;
+                  tip_file->add_row(
+                    {last_time,
+                     double(t),
+                     all[t].position[0],
+                     tips->cracks().surface().angle(all[t].position) * 180 /
+                       M_PI,
+                     speed});
+                }
+              max_speed = std::max(max_speed, tips->largest_speed());
+            }
+          last_row_time = last_time;
         }
 
         /// The damage of the owned particles (broken over initial bonds).
@@ -250,7 +347,23 @@ namespace meshfrac
           keys.set("crack_upstream", crack.upstream);
           keys.set("crack_downstream", crack.downstream);
           keys.set("crack_angle", crack.angle_degrees);
+          keys.set("crack_circumferential_extent",
+                   crack.circumferential_extent);
+          keys.set("max_crack_speed", max_speed);
           keys.set("fracture_energy", model->dissipated_energy());
+          if (const auto *tips = model->crack_tips())
+            {
+              // Per tip: the largest turn from its first direction [deg]
+              // and when it last advanced (its arrest, if it stopped) [s].
+              std::vector<double> turns, arrests;
+              for (const auto &tip : tips->cracks().tips())
+                {
+                  turns.push_back(tip.largest_turn * 180 / M_PI);
+                  arrests.push_back(tip.last_advance);
+                }
+              keys.set("crack_tip_turn_angles", turns);
+              keys.set("crack_tip_arrest_times", arrests);
+            }
           keys.set("peak_quadrature_principal_stress",
                    peaks.quadrature_stress);
           keys.set("peak_smoothed_principal_stress", peaks.smoothed_stress);
@@ -287,7 +400,15 @@ namespace meshfrac
         Postprocess::CrackOutput                 crack_output;
         std::int64_t                             broken_bonds = 0;
         unsigned int                             fragments    = 1;
-        Fracture::CrackStatistics                crack;
+        Fracture::CrackStatistics                crack, last_crack;
+        /// crack_tips.csv (with the crack-tip model).
+        std::unique_ptr<Postprocess::CsvWriter> tip_file;
+        /// The time of the last step and of the last statistics row [s].
+        double last_time = 0, last_row_time = 0;
+        /// The arc length of each tip at the last row [m].
+        std::vector<double> grown_at_last_row;
+        /// The largest speed of a crack front or tip [m/s].
+        double max_speed = 0;
         /// The largest values of the criterion's fields at the solution
         /// output times (how close the run came to failure; at the output
         /// times, as the smoothed stress costs a projection).

@@ -1,7 +1,9 @@
 #include <algorithm>
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/symmetric_tensor.h>
+#include <deal.II/fe/mapping_q1.h>
 #include <deal.II/lac/vector_operation.h>
+#include <boost/geometry/index/rtree.hpp>
 #include <limits>
 #include <meshfrac/efg_solid/efg_explicit_system.h>
 #include <meshfrac/efg_solid/shape_table_entries.h>
@@ -24,6 +26,8 @@ namespace meshfrac
       const bool                                     fixed_ends,
       const double                                   tube_length)
       : tria(tria)
+      , visibility(visibility)
+      , conditioning_threshold(parameters.conditioning_threshold)
       , projection(cells, particle_set, coefficients)
       , material(std::move(material_model))
     {
@@ -44,6 +48,13 @@ namespace meshfrac
       find_min_spacing();
       set_up_stabilisation(parameters);
       initialize_points();
+      std::vector<std::pair<BoundingBox<3>,
+                            Triangulation<3>::active_cell_iterator>>
+        boxes;
+      for (const auto &cell : tria.active_cell_iterators())
+        if (cell->is_locally_owned())
+          boxes.emplace_back(cell->bounding_box(), cell);
+      owned_cells = pack_rtree(boxes);
     }
 
 
@@ -429,6 +440,75 @@ namespace meshfrac
             N * u_ghosted.local_element(coefficients.local_element(i) + c);
       });
       return u;
+    }
+
+
+
+    namespace
+    {
+      /// Does @p cell contain @p x (up to round-off, so that a point on a
+      /// face between two cells is in both)?
+      bool
+      contains(const Triangulation<3>::active_cell_iterator &cell,
+               const Point<3>                               &x)
+      {
+        try
+          {
+            return GeometryInfo<3>::is_inside_unit_cell(
+              StaticMappingQ1<3>::mapping.transform_real_to_unit_cell(cell, x),
+              1e-10);
+          }
+        catch (const Mapping<3>::ExcTransformationFailed &)
+          {
+            return false;
+          }
+      }
+    } // namespace
+
+
+
+    std::vector<std::optional<Tensor<1, 3>>>
+    EFGExplicitSystem::displacements_at(const std::vector<Point<3>> &points) const
+    {
+      namespace bgi = boost::geometry::index;
+      // The points in this rank's cells; a point on a face between two
+      // ranks' cells is evaluated on both and averaged (u_h is continuous).
+      std::vector<Point<3>>     here;
+      std::vector<unsigned int> index;
+      for (unsigned int k = 0; k < points.size(); ++k)
+        for (auto it = owned_cells.qbegin(bgi::intersects(points[k]));
+             it != owned_cells.qend();
+             ++it)
+          if (contains(it->second, points[k]))
+            {
+              here.push_back(points[k]);
+              index.push_back(k);
+              break;
+            }
+      EFG::ShapeTable<3> table;
+      table.reinit_points(here);
+      table.compute(*search, visibility, conditioning_threshold);
+      std::vector<double> sums(4 * points.size(), 0.);
+      for (unsigned int g = 0; g < table.n_groups(); ++g)
+        if (table.status[g] != EFG::MLSStatus::removed)
+          {
+            Tensor<1, 3> u;
+            evaluate(table, g, u_ghosted, u, nullptr);
+            for (unsigned int c = 0; c < 3; ++c)
+              sums[4 * index[g] + c] += u[c];
+            sums[4 * index[g] + 3] += 1;
+          }
+      Utilities::MPI::sum(sums, tria.get_communicator(), sums);
+      std::vector<std::optional<Tensor<1, 3>>> result(points.size());
+      for (unsigned int k = 0; k < points.size(); ++k)
+        if (sums[4 * k + 3] > 0)
+          {
+            Tensor<1, 3> u;
+            for (unsigned int c = 0; c < 3; ++c)
+              u[c] = sums[4 * k + c] / sums[4 * k + 3];
+            result[k] = u;
+          }
+      return result;
     }
 
 

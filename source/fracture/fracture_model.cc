@@ -125,9 +125,10 @@ namespace meshfrac
     FractureModel::FractureModel(const FractureParameters &parameters,
                                  const double              yield_stress,
                                  CrackableBody            &body,
-                                 EFG::Visibility<3>       &visibility)
+                                 EFG::Visibility<3>       &visibility,
+                                 const CrackTipSetup      *crack_tips)
       : parameters(parameters)
-      , sigma_c(parameters.critical_stress_factor * yield_stress)
+      , sigma_c(parameters.critical_stress(yield_stress))
       , at_quadrature_points(
           parameters.criterion_stress ==
           FractureParameters::CriterionStress::quadrature_point)
@@ -165,6 +166,26 @@ namespace meshfrac
               [this](const unsigned int i) { return particle_position(i); },
               force);
           });
+        }
+      if (crack_tips && parameters.propagation ==
+                          FractureParameters::Propagation::crack_tip_opening_angle)
+        {
+          // Segments of half the mean support radius, unless given.
+          double sum = 0;
+          for (unsigned int q = 0; q < body.n_local_points(); ++q)
+            sum += body.support_radius_at(q);
+          const MPI_Comm comm = body.particles().get_communicator();
+          const double   mean =
+            Utilities::MPI::sum(sum, comm) /
+            Utilities::MPI::sum(double(body.n_local_points()), comm);
+          tips.emplace(parameters,
+                       *crack_tips,
+                       parameters.crack_segment_length > 0 ?
+                         parameters.crack_segment_length :
+                         0.5 * mean);
+          std::vector<BoundingBox<3>> regions;
+          cut_segments(tips->initial_cuts(), regions);
+          rebuild(regions, 0, false);
         }
     }
 
@@ -439,24 +460,58 @@ namespace meshfrac
     unsigned int
     FractureModel::evaluate(const unsigned int step, const double time)
     {
-      if (step % parameters.evaluation_interval != 0 || !may_meet_criterion())
-        return 0;
-      const MPI_Comm     comm = body.particles().get_communicator();
-      const unsigned int rank = Utilities::MPI::this_mpi_process(comm);
-      // Every rank takes the same decisions in the same order, for any
-      // partition.
-      const std::vector<CandidateRecord> candidates = sorted_candidates(
-        Utilities::MPI::all_gather(comm, candidate_records(rank)));
       std::vector<BoundingBox<3>> regions;
       const unsigned int          n_before = all_facets.size();
-      for (const CandidateRecord &record : candidates)
-        insert(facet_of(record, time),
-               record[9] == rank ? static_cast<unsigned int>(record[10]) :
-                                   numbers::invalid_unsigned_int,
-               record[11] != 0,
-               regions);
+      if (step % parameters.evaluation_interval == 0 && may_meet_criterion())
+        {
+          const MPI_Comm     comm = body.particles().get_communicator();
+          const unsigned int rank = Utilities::MPI::this_mpi_process(comm);
+          // Every rank takes the same decisions in the same order, for any
+          // partition.
+          const std::vector<CandidateRecord> candidates = sorted_candidates(
+            Utilities::MPI::all_gather(comm, candidate_records(rank)));
+          for (const CandidateRecord &record : candidates)
+            insert(facet_of(record, time),
+                   record[9] == rank ? static_cast<unsigned int>(record[10]) :
+                                       numbers::invalid_unsigned_int,
+                   record[11] != 0,
+                   regions);
+        }
+      if (tips)
+        cut_segments(tips->evaluate(body, time), regions);
       rebuild(regions, n_before, true);
       return regions.size();
+    }
+
+
+
+    void
+    FractureModel::cut_segments(
+      const std::vector<ThroughCracks::Segment> &segments,
+      std::vector<BoundingBox<3>>               &regions)
+    {
+      const MidSurface &surface   = tips->cracks().surface();
+      const double      thickness = surface.thickness();
+      for (const ThroughCracks::Segment &segment : segments)
+        {
+          BoundingBox<3> box(std::make_pair(segment.a, segment.a));
+          for (const auto &triangle :
+               surface.cut(segment.a, segment.b, thickness))
+            box.merge_with(visibility.add_facet(triangle));
+          regions.push_back(box);
+          CrackFacet         facet;
+          const Tensor<1, 3> chord = segment.b - segment.a;
+          facet.centre = surface.project(segment.a + 0.5 * chord);
+          facet.normal = cross_product_3d(surface.normal(facet.centre), chord);
+          facet.normal /= facet.normal.norm();
+          facet.radius         = 0.5 * chord.norm();
+          facet.time           = segment.time;
+          facet.tributary_area = chord.norm() * thickness;
+          all_facets.push_back(facet);
+          local_point_of_facet.push_back(numbers::invalid_unsigned_int);
+          is_segment.resize(all_facets.size(), false);
+          is_segment.back() = true;
+        }
     }
 
 
@@ -661,6 +716,26 @@ namespace meshfrac
             result.first.push_back(all_facets[f]);
             result.second.push_back(
               body.point_displacement(local_point_of_facet[f]));
+          }
+      // The segments of the crack-tip model, on the first rank, displaced
+      // by u_h at their centres.
+      if (!tips)
+        return result;
+      std::vector<Point<3>> centres;
+      for (unsigned int f = 0; f < all_facets.size(); ++f)
+        if (f < is_segment.size() && is_segment[f])
+          centres.push_back(all_facets[f].centre);
+      const auto u = body.displacements_at(centres);
+      if (Utilities::MPI::this_mpi_process(
+            body.particles().get_communicator()) != 0)
+        return result;
+      unsigned int k = 0;
+      for (unsigned int f = 0; f < all_facets.size(); ++f)
+        if (f < is_segment.size() && is_segment[f])
+          {
+            result.first.push_back(all_facets[f]);
+            result.second.push_back(u[k] ? *u[k] : Tensor<1, 3>());
+            ++k;
           }
       return result;
     }

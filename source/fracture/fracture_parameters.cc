@@ -1,3 +1,4 @@
+#include <cmath>
 #include <meshfrac/core/input_error.h>
 #include <meshfrac/core/parameter_file.h>
 #include <meshfrac/fracture/fracture_parameters.h>
@@ -24,6 +25,17 @@ namespace meshfrac
       static const ChoiceNames<CriterionStress> names{
         {"smoothed", CriterionStress::smoothed},
         {"quadrature point", CriterionStress::quadrature_point}};
+      return names;
+    }
+
+
+
+    const ChoiceNames<FractureParameters::Propagation> &
+    FractureParameters::propagation_names()
+    {
+      static const ChoiceNames<Propagation> names{
+        {"crack tip opening angle", Propagation::crack_tip_opening_angle},
+        {"stress", Propagation::stress}};
       return names;
     }
 
@@ -138,6 +150,55 @@ namespace meshfrac
           Double(),
           "Pieces of the bond graph lighter than this fraction of the total "
           "mass are not counted as fragments.");
+        prm.declare_entry(
+          "Propagation",
+          propagation_names().name(FractureParameters().propagation),
+          propagation_names().pattern(),
+          "How cracks grow. stress: only where Criterion is met at the "
+          "points (the paper; in a thin wall the plane-stress flow stress "
+          "keeps 3 sigma0 out of reach ahead of a tip, doc/theory.md 4.8). "
+          "crack tip opening angle: besides, the notch's ends are crack "
+          "tips that advance through the wall by segments when the opening "
+          "of their faces, read over Opening distance behind them, reaches "
+          "Critical opening angle, in the direction of the maximum "
+          "tangential stress, no faster than Maximum crack speed, and split "
+          "in two at twice the critical energy (doc/theory.md 4.9).");
+        prm.declare_entry(
+          "Critical opening angle",
+          "5.5",
+          Double(),
+          "[deg] psi_c, the crack-tip opening angle of stable tearing: 5.5 "
+          "deg for 1.6 mm 2024-T3 sheet (Dawicke et al. 1999), 5-6 deg "
+          "typical of thin aluminium sheet (doc/theory.md 4.9).");
+        prm.declare_entry(
+          "Opening distance",
+          "1e-3",
+          Double(),
+          "[m] D: the opening of a tip's faces is read at 4 points up to "
+          "this distance behind it (ASTM E2472: 0.5-1.5 mm).");
+        prm.declare_entry(
+          "Maximum crack speed",
+          "0",
+          Double(),
+          "[m/s] The speed limit of a tip; 0: the Rayleigh wave speed of "
+          "the material in plane stress (2.84 km/s for Al 6061-T6).");
+        prm.declare_entry("Branching",
+                          "true",
+                          Bool(),
+                          "A tip whose opening slope reaches sqrt(2) times "
+                          "the critical one (energy for two cracks) splits "
+                          "in two.");
+        prm.declare_entry("Branching half-angle",
+                          "15",
+                          Double(),
+                          "[deg] Each branch turns by this angle from the "
+                          "tip's direction.");
+        prm.declare_entry(
+          "Crack segment length",
+          "0",
+          Double(),
+          "[m] The length by which a tip advances; 0: half the mean "
+          "support radius of the particles at the tip.");
       }
       prm.leave_subsection();
     }
@@ -168,6 +229,15 @@ namespace meshfrac
         conditioning_ratio     = prm.get_double("Conditioning ratio");
         shielding_factor       = prm.get_double("Shielding factor");
         fracture_energy        = prm.get_double("Fracture energy");
+        propagation = propagation_names().parse(prm.get("Propagation"));
+        critical_opening_angle =
+          prm.get_double("Critical opening angle") * M_PI / 180;
+        opening_distance    = prm.get_double("Opening distance");
+        maximum_crack_speed = prm.get_double("Maximum crack speed");
+        branching           = prm.get_bool("Branching");
+        branching_half_angle =
+          prm.get_double("Branching half-angle") * M_PI / 180;
+        crack_segment_length = prm.get_double("Crack segment length");
       }
       prm.leave_subsection();
       require_input(critical_stress_factor > 0,
@@ -200,6 +270,28 @@ namespace meshfrac
       require_input(fracture_energy >= 0,
                     describe_entry("Fracture/Fracture energy",
                                    fracture_energy) +
+                      " must not be negative");
+      require_input(critical_opening_angle > 0 &&
+                      critical_opening_angle < M_PI / 2,
+                    describe_entry("Fracture/Critical opening angle",
+                                   critical_opening_angle * 180 / M_PI) +
+                      " must be in (0, 90) degrees");
+      require_input(opening_distance > 0,
+                    describe_entry("Fracture/Opening distance",
+                                   opening_distance) +
+                      " must be positive");
+      require_input(maximum_crack_speed >= 0,
+                    describe_entry("Fracture/Maximum crack speed",
+                                   maximum_crack_speed) +
+                      " must not be negative");
+      require_input(branching_half_angle > 0 &&
+                      branching_half_angle < M_PI / 2,
+                    describe_entry("Fracture/Branching half-angle",
+                                   branching_half_angle * 180 / M_PI) +
+                      " must be in (0, 90) degrees");
+      require_input(crack_segment_length >= 0,
+                    describe_entry("Fracture/Crack segment length",
+                                   crack_segment_length) +
                       " must not be negative");
       require_input(fragment_mass_fraction >= 0 && fragment_mass_fraction < 1,
                     describe_entry("Fracture/Fragment mass fraction",

@@ -21,6 +21,7 @@
 #include <meshfrac/efg/efg_parameters.h>
 #include <meshfrac/efg/visibility.h>
 #include <meshfrac/efg_solid/efg_explicit_system.h>
+#include <meshfrac/fracture/crack_tip_criterion.h>
 #include <meshfrac/fracture/fracture_model.h>
 #include <meshfrac/geometry/boundary_ids.h>
 #include <meshfrac/loading/loading_parameters.h>
@@ -72,16 +73,32 @@ namespace meshfrac_test
    * @p critical_stress_factor), and with the pre-existing crack of the
    * setup as a visibility obstacle if asked: a rectangle through the
    * thickness (and beyond it) on the symmetry line, from outside the plate
-   * to x = a. Collective.
+   * to x = a. With @p propagation = crack tip opening angle, the tip of
+   * that crack and the tips of @p other_cracks (in the plate's frame) grow
+   * by the crack-tip model on the plate's mid-plane. Collective.
    */
   class Plate
   {
   public:
-    Plate(const PlateSetup   &setup,
+    /// The fracture entries of the paper's model (no crack tips).
+    static meshfrac::Fracture::FractureParameters
+    stress_propagation()
+    {
+      meshfrac::Fracture::FractureParameters parameters;
+      parameters.propagation =
+        meshfrac::Fracture::FractureParameters::Propagation::stress;
+      return parameters;
+    }
+
+    Plate(const PlateSetup &setup,
           const Tensor<1, 3> &axis,
           const double        angle,
           const bool          pre_crack              = true,
-          const double        critical_stress_factor = 3.0)
+          const double        critical_stress_factor = 3.0,
+          const meshfrac::Fracture::FractureParameters &fracture_parameters =
+            stress_propagation(),
+          const std::vector<meshfrac::Fracture::CrackTipSetup::InitialCrack>
+            &other_cracks = {})
       : setup(setup)
       , rotation(Physics::Transformations::Rotations::rotation_matrix_3d(
           Point<3>(axis / axis.norm()),
@@ -135,10 +152,40 @@ namespace meshfrac_test
                                                    setup.end_time),
         false,
         setup.width);
-      meshfrac::Fracture::FractureParameters fracture_parameters;
-      fracture_parameters.critical_stress_factor = critical_stress_factor;
-      fracture = std::make_unique<meshfrac::Fracture::FractureModel>(
-        fracture_parameters, material.yield_stress, *system, visibility);
+      meshfrac::Fracture::FractureParameters fracture_entries =
+        fracture_parameters;
+      fracture_entries.critical_stress_factor = critical_stress_factor;
+      // The crack-tip model: the plate's mid-plane, the pre-existing crack's
+      // tip at x = a, the faces read at mid-thickness.
+      tips.surface = meshfrac::Fracture::MidSurface::plane(
+        rotate(Point<3>(0, 0, 0.5 * setup.thickness)),
+        rotation * Tensor<1, 3>({0., 0., 1.}),
+        setup.thickness);
+      if (pre_crack)
+        tips.cracks.push_back(
+          {{rotate(Point<3>(0, 0.5 * setup.height, 0.5 * setup.thickness)),
+            rotate(Point<3>(setup.crack_length,
+                            0.5 * setup.height,
+                            0.5 * setup.thickness))},
+           false,
+           false});
+      for (auto crack : other_cracks)
+        {
+          for (Point<3> &x : crack.points)
+            x = rotate(x);
+          tips.cracks.push_back(crack);
+        }
+      const double E = material.youngs_modulus, nu = material.poissons_ratio;
+      tips.rayleigh_speed = meshfrac::Fracture::rayleigh_wave_speed(
+        std::sqrt(E / (material.density * (1 - nu * nu))),
+        std::sqrt(E / (2 * (1 + nu) * material.density)));
+      tips.reading_depth = 0.5;
+      fracture           = std::make_unique<meshfrac::Fracture::FractureModel>(
+        fracture_entries,
+        material.yield_stress,
+        *system,
+        visibility,
+        tips.cracks.empty() ? nullptr : &tips);
     }
 
     /// @p x rotated into the plate's frame in space.
@@ -153,6 +200,30 @@ namespace meshfrac_test
     rotate_back(const Point<3> &x) const
     {
       return Point<3>(transpose(rotation) * x);
+    }
+
+    /**
+     * Start from the velocity field of the uncracked plate under the
+     * traction ramp (uniaxial stress along y at the rate traction / ramp
+     * time: strain rates rate / E along y and -nu rate / E across, about
+     * the plate's centre), so that the ramp starts no stress waves: the load
+     * is quasi-static from the first step, but for the waves that the crack
+     * itself sends out.
+     */
+    void
+    start_with_ramp_velocity()
+    {
+      const double rate = setup.traction / setup.ramp_time /
+                          material.youngs_modulus,
+                   nu   = material.poissons_ratio;
+      const Point<3> centre(0.5 * setup.width,
+                            0.5 * setup.height,
+                            0.5 * setup.thickness);
+      system->set_initial_velocity([this, rate, nu, centre](const Point<3> &x) {
+        const Tensor<1, 3> d = rotate_back(x) - centre;
+        return Tensor<1, 3>(
+          rotation * Tensor<1, 3>({-nu * rate * d[0], rate * d[1], -nu * rate * d[2]}));
+      });
     }
 
     /**
@@ -219,6 +290,7 @@ namespace meshfrac_test
     parallel::distributed::Triangulation<3>                tria;
     meshfrac::EFG::Visibility<3>                           visibility;
     meshfrac::Material::MaterialParameters                 material;
+    meshfrac::Fracture::CrackTipSetup                      tips;
     std::unique_ptr<meshfrac::EFGSolid::EFGExplicitSystem> system;
     std::unique_ptr<meshfrac::Fracture::FractureModel>     fracture;
   };

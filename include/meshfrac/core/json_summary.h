@@ -36,6 +36,9 @@ namespace meshfrac
     /// Set a boolean value.
     void
     set_bool(const std::string &key, bool value);
+    /// Set an array of floating-point values.
+    void
+    set(const std::string &key, const std::vector<double> &values);
     /// Set a nested object of named numbers.
     void
     set(const std::string                                 &key,

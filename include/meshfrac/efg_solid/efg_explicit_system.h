@@ -221,6 +221,10 @@ namespace meshfrac
       dealii::Tensor<1, 3>
       point_displacement(unsigned int q) const override;
 
+      std::vector<std::optional<dealii::Tensor<1, 3>>>
+      displacements_at(
+        const std::vector<dealii::Point<3>> &points) const override;
+
       /**
        * The Cauchy stress smoothed over the supports, at every local cell
        * point: the lumped L2 projection sigma_I to the particles, then
@@ -389,6 +393,15 @@ namespace meshfrac
       for_each_entry_of_point(unsigned int q, const Function &f) const;
 
       const dealii::parallel::distributed::Triangulation<3> &tria;
+      /// The visibility of the shape functions (may be null) and the
+      /// conditioning threshold of their fallbacks.
+      const EFG::Visibility<3> *visibility;
+      double                    conditioning_threshold;
+      /// The bounding boxes of the locally owned cells (for
+      /// displacements_at()).
+      dealii::RTree<std::pair<dealii::BoundingBox<3>,
+                              dealii::Triangulation<3>::active_cell_iterator>>
+                                                             owned_cells;
       EFG::ParticleSet<3>                                    particle_set;
       std::unique_ptr<EFG::NeighbourSearch<3>>               search;
       /// The integration points.

@@ -23,6 +23,10 @@ namespace meshfrac
       double downstream = 0;
       /// Angular range covered by the failed points [degrees].
       double angle_degrees = 0;
+      /// The fraction (0 to 1) of the circumference about the axis that
+      /// the facets span: the union of their angular intervals (from their
+      /// corners).
+      double circumferential_extent = 0;
 
       /**
        * The statistics of @p facets measured from the axial interval
@@ -31,6 +35,16 @@ namespace meshfrac
       static CrackStatistics
       measure(const std::vector<CrackFacet> &facets, double start, double end);
     };
+
+
+
+    /**
+     * The fraction (0 to 1) of the full circle covered by the union of the
+     * angular intervals [a, a + s] of @p intervals, pairs (a, s) with any
+     * start angle a and a span 0 <= s <= 2 pi [rad].
+     */
+    double
+    angular_coverage(const std::vector<std::pair<double, double>> &intervals);
   } // namespace Fracture
 } // namespace meshfrac
 

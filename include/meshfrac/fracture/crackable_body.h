@@ -6,6 +6,7 @@
 #include <deal.II/base/symmetric_tensor.h>
 #include <deal.II/base/tensor.h>
 #include <functional>
+#include <optional>
 #include <meshfrac/efg/neighbour_search.h>
 #include <meshfrac/efg/particle_set.h>
 #include <vector>
@@ -112,6 +113,16 @@ namespace meshfrac
       /// The current displacement u_h at local point @p q.
       virtual dealii::Tensor<1, 3>
       point_displacement(unsigned int q) const = 0;
+
+      /**
+       * The current displacement u_h at the reference positions @p points
+       * (any points, e.g. next to the faces of a crack, with the shape
+       * functions the visibility leaves there), the same on every rank; no
+       * value for a point outside the body or that no particle sees.
+       * Collective: every rank passes the same points.
+       */
+      virtual std::vector<std::optional<dealii::Tensor<1, 3>>>
+      displacements_at(const std::vector<dealii::Point<3>> &points) const = 0;
 
       /**
        * The Cauchy stress smoothed over the particles' supports, at every

@@ -8,6 +8,7 @@
 #include <meshfrac/fracture/bond_network.h>
 #include <meshfrac/fracture/cohesive_bonds.h>
 #include <meshfrac/fracture/crack_facet.h>
+#include <meshfrac/fracture/crack_tip_propagation.h>
 #include <meshfrac/fracture/crackable_body.h>
 #include <meshfrac/fracture/fracture_parameters.h>
 #include <optional>
@@ -62,6 +63,15 @@ namespace meshfrac
      * body's points (CrackableBody::rebuild_near()), attached tables
      * (gauges, output), and the bonds, which break where a facet crosses
      * them.
+     *
+     * With Propagation = crack tip opening angle and a CrackTipSetup, the
+     * criterion above still starts cracks (and breaks a notch's ligament),
+     * and besides the tips of the setup's cracks (the notch's ends) grow
+     * by the crack-tip opening angle (CrackTipPropagation, every step):
+     * each new segment cuts the wall through its thickness
+     * (MidSurface::cut()) and is recorded as a facet (centred on the
+     * segment, normal to it in the wall, of radius half its length), with
+     * the same rebuild.
      */
     class FractureModel
     {
@@ -74,7 +84,16 @@ namespace meshfrac
       FractureModel(const FractureParameters &parameters,
                     double                    yield_stress,
                     CrackableBody            &body,
-                    EFG::Visibility<3>       &visibility);
+                    EFG::Visibility<3>       &visibility,
+                    const CrackTipSetup      *crack_tips = nullptr);
+
+      /// The crack-tip model (null unless Propagation = crack tip opening
+      /// angle and the body has a CrackTipSetup).
+      const CrackTipPropagation *
+      crack_tips() const
+      {
+        return tips ? &*tips : nullptr;
+      }
 
       /// Update @p table (built on the same particles and visibility) too
       /// when cracks grow.
@@ -216,6 +235,15 @@ namespace meshfrac
        * @p failed_point (if valid) and the points on the facet. Appends the
        * box of the new triangles to @p regions.
        */
+      /**
+       * Cut the wall along the crack-tip model's @p segments (the same on
+       * every rank) at their times: their triangles into the visibility,
+       * their boxes to @p regions, a facet each into facets().
+       */
+      void
+      cut_segments(const std::vector<ThroughCracks::Segment> &segments,
+                   std::vector<dealii::BoundingBox<3>>       &regions);
+
       void
       insert(CrackFacet                           facet,
              unsigned int                         failed_point,
@@ -306,6 +334,9 @@ namespace meshfrac
       double max_facet_radius = 0;
       /// For every facet: its failed point on this rank, or invalid.
       std::vector<unsigned int> local_point_of_facet;
+      /// The crack-tip model, and which facets are its segments.
+      std::optional<CrackTipPropagation> tips;
+      std::vector<bool>                  is_segment;
     };
   } // namespace Fracture
 } // namespace meshfrac

@@ -34,9 +34,21 @@ namespace meshfrac
         quadrature_point
       };
 
+      /// How a crack grows (Fracture/Propagation; doc/theory.md 4.9).
+      enum class Propagation
+      {
+        /// Only by the criterion at the points, as it starts (the paper).
+        stress,
+        /// Also from crack tips (the notch's ends) by the crack-tip
+        /// opening angle, turning, branching and at a bounded speed.
+        crack_tip_opening_angle
+      };
+
       /// The names of the choices in the parameter file.
       static const ChoiceNames<Criterion> &
       criterion_names();
+      static const ChoiceNames<Propagation> &
+      propagation_names();
       static const ChoiceNames<CriterionStress> &
       criterion_stress_names();
 
@@ -64,6 +76,24 @@ namespace meshfrac
       /// Pieces lighter than this fraction of the total mass are no
       /// fragments.
       double fragment_mass_fraction = 1e-3;
+
+      /// @name The crack-tip model (Propagation = crack tip opening angle)
+      /// @{
+      Propagation propagation = Propagation::crack_tip_opening_angle;
+      /// psi_c [rad] (the entry is in degrees).
+      double critical_opening_angle = 5.5 * 3.14159265358979323846 / 180;
+      /// The distance D behind a tip over which its opening is read [m].
+      double opening_distance = 1e-3;
+      /// [m/s]; 0: the plane-stress Rayleigh speed of the material.
+      double maximum_crack_speed = 0;
+      /// May a tip split in two (at sqrt(2) times the critical opening)?
+      bool branching = true;
+      /// The half-angle between the two branches [rad].
+      double branching_half_angle = 15 * 3.14159265358979323846 / 180;
+      /// The length by which a tip advances [m]; 0: half the mean support
+      /// radius at the tip's start.
+      double crack_segment_length = 0;
+      /// @}
 
       /// The critical max principal stress: Critical stress factor x
       /// @p yield_stress [Pa] (the EFG criterion and the shell's erosion).

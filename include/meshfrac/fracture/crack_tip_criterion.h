@@ -1,0 +1,109 @@
+#ifndef meshfrac_fracture_crack_tip_criterion_h
+#define meshfrac_fracture_crack_tip_criterion_h
+
+#include <vector>
+
+namespace meshfrac
+{
+  namespace Fracture
+  {
+    /**
+     * The crack-tip opening angle (CTOA) criterion of a through crack in a
+     * thin wall, with the direction of the maximum tangential stress and the
+     * energy condition for branching (doc/theory.md section 4.9).
+     *
+     * The crack faces' relative displacement is read at n points r_k of the
+     * last distance D behind the tip: the opening delta_n (normal to the
+     * crack, in the wall's surface) and the sliding delta_t (along the
+     * crack). Their slopes through the tip, fitted by least squares,
+     *
+     *   s_n = sum_k r_k delta_n,k / sum_k r_k^2,   s_t likewise,
+     *
+     * give the opening angle psi = 2 atan(s_n / 2) of a straight crack
+     * profile (the CTOA of ductile tearing, ASTM E2472) and, as both
+     * profiles grow like sqrt(r) near an elastic tip, the mode mixity
+     * K_II / K_I = s_t / s_n. The tip turns by the kink angle theta_c of the
+     * maximum tangential stress (Erdogan and Sih 1963),
+     *
+     *   K_I sin(theta) + K_II (3 cos(theta) - 1) = 0,
+     *   theta_c = 2 atan((1 - sqrt(1 + 8 r^2)) / (4 r)),  r = K_II / K_I,
+     *
+     * and advances when the opening slope in that direction,
+     *
+     *   s(theta_c) = cos(theta_c / 2) [s_n cos^2(theta_c / 2)
+     *                                  - 3/2 s_t sin(theta_c)],
+     *
+     * reaches the critical 2 tan(psi_c / 2). The ratio
+     * s(theta_c) / (2 tan(psi_c / 2)) is the tip's driving force relative to
+     * the criterion; as the energy release rate grows like the square of
+     * the opening, a ratio of sqrt(2) or more means energy for two cracks
+     * (Eshelby's condition G >= 2 G_c for branching).
+     */
+    struct CrackTipCriterion
+    {
+      /// The critical opening angle psi_c [rad].
+      double critical_angle = 0;
+      /// The distance D behind the tip over which the opening is read [m].
+      double distance = 0;
+      /// The number n of points r_k = k D / n, k = 1..n.
+      unsigned int n_samples = 4;
+
+      /// The distances r_k behind the tip at which the faces are read.
+      std::vector<double>
+      sample_distances() const;
+
+      /// The least-squares slope through the tip of @p values read at
+      /// sample_distances().
+      double
+      slope(const std::vector<double> &values) const;
+
+      /// What the criterion makes of a tip's face displacements.
+      struct Evaluation
+      {
+        /// The fitted slopes of the opening and of the sliding.
+        double opening_slope = 0, sliding_slope = 0;
+        /// The kink angle theta_c [rad] (0 for a closed crack).
+        double kink_angle = 0;
+        /// s(theta_c) over the critical slope: the tip may advance at 1.
+        double ratio = 0;
+      };
+
+      /// Evaluate the @p opening and @p sliding displacements read at
+      /// sample_distances().
+      Evaluation
+      evaluate(const std::vector<double> &opening,
+               const std::vector<double> &sliding) const;
+
+      /// The critical opening slope 2 tan(psi_c / 2).
+      double
+      critical_slope() const;
+
+      /**
+       * The stress intensity at which an elastic crack meets the criterion:
+       * with the near-tip opening delta_n = (8 K / E') sqrt(r / (2 pi))
+       * (E' = E in plane stress), the fitted slope is
+       * (8 K / E') sum r^(3/2) / (sqrt(2 pi) sum r^2), so
+       * K_c = critical_slope() E' sqrt(2 pi) sum r^2 / (8 sum r^(3/2)).
+       */
+      double
+      equivalent_toughness(double plane_modulus) const;
+    };
+
+    /// The kink angle theta_c of the maximum tangential stress criterion for
+    /// the mode mixity @p mixity = K_II / K_I [rad]: negative for
+    /// K_II > 0, -70.5 degrees in the limit of pure mode II.
+    double
+    maximum_tangential_stress_angle(double mixity);
+
+    /**
+     * The Rayleigh wave speed of an isotropic solid with dilatational and
+     * shear wave speeds @p c_d and @p c_s: the root x = c_R / c_s in (0, 1)
+     * of (2 - x^2)^2 = 4 sqrt(1 - x^2) sqrt(1 - x^2 c_s^2 / c_d^2).
+     * For a thin wall (plane stress) pass c_d = sqrt(E / (rho (1 - nu^2))).
+     */
+    double
+    rayleigh_wave_speed(double c_d, double c_s);
+  } // namespace Fracture
+} // namespace meshfrac
+
+#endif

@@ -1,0 +1,144 @@
+#ifndef meshfrac_fracture_crack_tip_propagation_h
+#define meshfrac_fracture_crack_tip_propagation_h
+
+#include <deal.II/base/point.h>
+
+#include <meshfrac/fracture/crack_tip_criterion.h>
+#include <meshfrac/fracture/crackable_body.h>
+#include <meshfrac/fracture/fracture_parameters.h>
+#include <meshfrac/fracture/mid_surface.h>
+#include <meshfrac/fracture/through_cracks.h>
+
+#include <vector>
+
+namespace meshfrac
+{
+  namespace Fracture
+  {
+    /**
+     * What the crack-tip model of a body starts from: the wall's
+     * mid-surface, the cracks (and notches) whose ends are tips, and the
+     * material's plane-stress Rayleigh speed.
+     */
+    struct CrackTipSetup
+    {
+      /// A crack or notch at the start: a polyline on (or next to) the
+      /// mid-surface.
+      struct InitialCrack
+      {
+        std::vector<dealii::Point<3>> points;
+        /// A tip at the first point too (not only at the last).
+        bool both_ends = true;
+        /// Cut the wall along it now (false: it is already an obstacle of
+        /// the visibility, or, for a notch, its ligament must break first).
+        bool cut = false;
+      };
+
+      MidSurface                surface;
+      std::vector<InitialCrack> cracks;
+      /// The plane-stress Rayleigh speed of the material [m/s].
+      double rayleigh_speed = 0;
+      /// Where the faces are read: the fraction of the thickness from the
+      /// inner face (below an external notch: in its ligament).
+      double reading_depth = 0.25;
+    };
+
+
+
+    /**
+     * The propagation of through cracks by the crack-tip opening angle
+     * (Fracture/Propagation = crack tip opening angle; doc/theory.md
+     * section 4.9): every tip reads the opening and sliding of its faces at
+     * the sample points behind it, turns by the kink angle of the maximum
+     * tangential stress, advances by a segment when its opening slope in
+     * that direction reaches the critical one, no faster than the maximum
+     * crack speed, and splits into two when the slope reaches sqrt(2) times
+     * it (if branching is on). Segments are returned to the caller, which
+     * cuts the wall along them. All decisions come from collective reads:
+     * the same on every rank.
+     */
+    class CrackTipPropagation
+    {
+    public:
+      /**
+       * The tips of the initial cracks of @p setup, growing by segments of
+       * @p segment_length (an entry of @p parameters, or the caller's local
+       * spacing if that is 0).
+       */
+      CrackTipPropagation(const FractureParameters &parameters,
+                          const CrackTipSetup      &setup,
+                          double                    segment_length);
+
+      /// The segments of the initial cracks that the caller must cut.
+      const std::vector<ThroughCracks::Segment> &
+      initial_cuts() const
+      {
+        return cuts;
+      }
+
+      /**
+       * Read the faces of every active tip of @p body at @p time and advance
+       * (or split) the tips that meet the criterion; tips whose new position
+       * lies outside the body stop. Returns the new segments. Collective.
+       */
+      std::vector<ThroughCracks::Segment>
+      evaluate(const CrackableBody &body, double time);
+
+      /// The cracks and their tips.
+      const ThroughCracks &
+      cracks() const
+      {
+        return through_cracks;
+      }
+
+      /// The speed limit of the tips [m/s].
+      double
+      maximum_speed() const
+      {
+        return speed_limit;
+      }
+
+      /// The largest speed of a tip so far: a segment over the time since
+      /// its previous advance [m/s].
+      double
+      largest_speed() const
+      {
+        return fastest;
+      }
+
+      /// The largest criterion ratio of the active tips at the last
+      /// evaluation (1: on the criterion).
+      double
+      largest_ratio() const
+      {
+        return last_largest_ratio;
+      }
+
+    private:
+      /// The points at which the faces of tip @p tip are read: per sample
+      /// distance behind it along its path, the point on the side of the
+      /// unit in-surface normal m of the tip's direction t and the one on
+      /// the other side; and m and t there.
+      struct Reading
+      {
+        std::vector<dealii::Point<3>>     points;
+        std::vector<dealii::Tensor<1, 3>> normals, directions;
+      };
+
+      Reading
+      reading_points(unsigned int tip) const;
+
+      const CrackTipCriterion             criterion;
+      const bool                          branching;
+      const double                        half_angle;
+      const double                        speed_limit;
+      const double                        depth;
+      ThroughCracks                       through_cracks;
+      std::vector<ThroughCracks::Segment> cuts;
+      double                              fastest            = 0;
+      double                              last_largest_ratio = 0;
+    };
+  } // namespace Fracture
+} // namespace meshfrac
+
+#endif

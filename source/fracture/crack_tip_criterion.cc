@@ -1,0 +1,117 @@
+#include <cmath>
+#include <deal.II/base/exceptions.h>
+#include <meshfrac/fracture/crack_tip_criterion.h>
+
+namespace meshfrac
+{
+  namespace Fracture
+  {
+    std::vector<double>
+    CrackTipCriterion::sample_distances() const
+    {
+      std::vector<double> r;
+      for (unsigned int k = 1; k <= n_samples; ++k)
+        r.push_back(distance * k / n_samples);
+      return r;
+    }
+
+
+
+    double
+    CrackTipCriterion::slope(const std::vector<double> &values) const
+    {
+      const std::vector<double> r = sample_distances();
+      AssertDimension(values.size(), r.size());
+      double rv = 0, rr = 0;
+      for (unsigned int k = 0; k < r.size(); ++k)
+        {
+          rv += r[k] * values[k];
+          rr += r[k] * r[k];
+        }
+      return rv / rr;
+    }
+
+
+
+    double
+    CrackTipCriterion::critical_slope() const
+    {
+      return 2 * std::tan(critical_angle / 2);
+    }
+
+
+
+    CrackTipCriterion::Evaluation
+    CrackTipCriterion::evaluate(const std::vector<double> &opening,
+                                const std::vector<double> &sliding) const
+    {
+      Evaluation result;
+      result.opening_slope = slope(opening);
+      result.sliding_slope = slope(sliding);
+      // A closed (or interpenetrating) crack does not grow.
+      if (!(result.opening_slope > 0))
+        return result;
+      const double theta = maximum_tangential_stress_angle(
+        result.sliding_slope / result.opening_slope);
+      const double c     = std::cos(theta / 2);
+      result.kink_angle  = theta;
+      result.ratio =
+        c *
+        (result.opening_slope * c * c -
+         1.5 * result.sliding_slope * std::sin(theta)) /
+        critical_slope();
+      return result;
+    }
+
+
+
+    double
+    CrackTipCriterion::equivalent_toughness(const double plane_modulus) const
+    {
+      double r2 = 0, r32 = 0;
+      for (const double r : sample_distances())
+        {
+          r2 += r * r;
+          r32 += r * std::sqrt(r);
+        }
+      return critical_slope() * plane_modulus * std::sqrt(2 * M_PI) * r2 /
+             (8 * r32);
+    }
+
+
+
+    double
+    maximum_tangential_stress_angle(const double mixity)
+    {
+      if (mixity == 0)
+        return 0;
+      return 2 *
+             std::atan((1 - std::sqrt(1 + 8 * mixity * mixity)) / (4 * mixity));
+    }
+
+
+
+    double
+    rayleigh_wave_speed(const double c_d, const double c_s)
+    {
+      AssertThrow(c_s > 0 && c_d > c_s,
+                  dealii::ExcMessage("the Rayleigh speed needs 0 < c_s < c_d"));
+      const double k2 = (c_s * c_s) / (c_d * c_d);
+      // R(x) = (2 - x^2)^2 - 4 sqrt(1 - x^2) sqrt(1 - k2 x^2) behaves like
+      // -2 (1 - k2) x^2 near 0, is negative at x = 1/2 for any Poisson's
+      // ratio and is 1 at x = 1: bisection on (1/2, 1) for its root.
+      const auto residual = [k2](const double x) {
+        const double x2 = x * x;
+        return (2 - x2) * (2 - x2) -
+               4 * std::sqrt(1 - x2) * std::sqrt(1 - k2 * x2);
+      };
+      double low = 0.5, high = 1;
+      for (unsigned int i = 0; i < 200 && high - low > 1e-15; ++i)
+        {
+          const double mid = 0.5 * (low + high);
+          (residual(mid) > 0 ? high : low) = mid;
+        }
+      return 0.5 * (low + high) * c_s;
+    }
+  } // namespace Fracture
+} // namespace meshfrac

@@ -1,0 +1,159 @@
+#include <cmath>
+#include <meshfrac/fracture/crack_tip_propagation.h>
+
+namespace meshfrac
+{
+  namespace Fracture
+  {
+    using namespace dealii;
+
+    namespace
+    {
+      /// The criterion of the entries of @p parameters.
+      CrackTipCriterion
+      criterion_of(const FractureParameters &parameters)
+      {
+        CrackTipCriterion criterion;
+        criterion.critical_angle = parameters.critical_opening_angle;
+        criterion.distance       = parameters.opening_distance;
+        return criterion;
+      }
+
+      /// How far off a crack path its faces are read, in segment lengths:
+      /// on either side of the cut, well inside the particle spacing.
+      constexpr double face_offset = 0.1;
+    } // namespace
+
+
+
+    CrackTipPropagation::CrackTipPropagation(
+      const FractureParameters &parameters,
+      const CrackTipSetup      &setup,
+      const double              segment_length)
+      : criterion(criterion_of(parameters))
+      , branching(parameters.branching)
+      , half_angle(parameters.branching_half_angle)
+      , speed_limit(parameters.maximum_crack_speed > 0 ?
+                      parameters.maximum_crack_speed :
+                      setup.rayleigh_speed)
+      , depth(setup.reading_depth)
+      , through_cracks(setup.surface, segment_length, 0.25 * segment_length)
+    {
+      AssertThrow(speed_limit > 0,
+                  ExcMessage("the crack-tip model needs a speed limit"));
+      for (const CrackTipSetup::InitialCrack &crack : setup.cracks)
+        {
+          const auto segments =
+            through_cracks.add_crack(crack.points, crack.both_ends, 0.);
+          if (crack.cut)
+            cuts.insert(cuts.end(), segments.begin(), segments.end());
+        }
+    }
+
+
+
+    CrackTipPropagation::Reading
+    CrackTipPropagation::reading_points(const unsigned int tip) const
+    {
+      const MidSurface &surface = through_cracks.surface();
+      const double      offset  = face_offset * through_cracks.segment_length();
+      Reading           reading;
+      const ThroughCracks::Tip &this_tip = through_cracks.tips()[tip];
+      for (const ThroughCracks::PathPoint &p :
+           through_cracks.behind(tip, criterion.sample_distances()))
+        {
+          // The faces' jump is read in the tip's frame (its direction
+          // carried back along the surface), also where the path behind a
+          // kinked tip still runs along the crack before the kink: the
+          // field of the new tip is mode I in its own frame.
+          const Tensor<1, 3> t = surface.transport(this_tip.direction,
+                                                   this_tip.position,
+                                                   p.point);
+          Tensor<1, 3>       m = cross_product_3d(surface.normal(p.point), t);
+          m /= m.norm();
+          const Point<3> x = surface.at_depth(p.point, depth);
+          reading.points.push_back(x + offset * m);
+          reading.points.push_back(x - offset * m);
+          reading.normals.push_back(m);
+          reading.directions.push_back(t / t.norm());
+        }
+      // Last: just behind the tip (is the tip still in the body?).
+      reading.points.push_back(surface.at_depth(
+        through_cracks.behind(tip, {offset}).front().point, depth));
+      return reading;
+    }
+
+
+
+    std::vector<ThroughCracks::Segment>
+    CrackTipPropagation::evaluate(const CrackableBody &body, const double time)
+    {
+      // Gather the points of every active tip, read them in one collective
+      // call.
+      std::vector<unsigned int> active;
+      std::vector<Reading>      readings;
+      std::vector<Point<3>>     points;
+      for (unsigned int t = 0; t < through_cracks.tips().size(); ++t)
+        if (through_cracks.tips()[t].active)
+          {
+            active.push_back(t);
+            readings.push_back(reading_points(t));
+            points.insert(points.end(),
+                          readings.back().points.begin(),
+                          readings.back().points.end());
+          }
+      const std::vector<std::optional<Tensor<1, 3>>> u =
+        body.displacements_at(points);
+
+      std::vector<ThroughCracks::Segment> segments;
+      last_largest_ratio = 0;
+      const double time_per_segment =
+        through_cracks.segment_length() / speed_limit;
+      unsigned int first = 0;
+      for (unsigned int a = 0; a < active.size(); ++a)
+        {
+          const unsigned int tip     = active[a];
+          const Reading     &reading = readings[a];
+          const unsigned int n       = reading.normals.size();
+          const unsigned int start   = first;
+          first += reading.points.size();
+          if (!u[start + 2 * n])
+            {
+              // The tip has left the body.
+              through_cracks.deactivate(tip);
+              continue;
+            }
+          std::vector<double> opening(n), sliding(n);
+          bool                complete = true;
+          for (unsigned int k = 0; k < n; ++k)
+            {
+              const auto &plus = u[start + 2 * k], &minus = u[start + 2 * k + 1];
+              if (!plus || !minus)
+                {
+                  complete = false;
+                  break;
+                }
+              const Tensor<1, 3> jump = *plus - *minus;
+              opening[k]              = jump * reading.normals[k];
+              sliding[k]              = jump * reading.directions[k];
+            }
+          if (!complete)
+            continue;
+          const CrackTipCriterion::Evaluation e =
+            criterion.evaluate(opening, sliding);
+          last_largest_ratio = std::max(last_largest_ratio, e.ratio);
+          const double since = time - through_cracks.tips()[tip].last_advance;
+          if (e.ratio < 1 || since < time_per_segment)
+            continue;
+          fastest = std::max(fastest, through_cracks.segment_length() / since);
+          if (branching && e.ratio >= std::sqrt(2.))
+            for (const auto &s :
+                 through_cracks.branch(tip, e.kink_angle, half_angle, time))
+              segments.push_back(s);
+          else
+            segments.push_back(through_cracks.advance(tip, e.kink_angle, time));
+        }
+      return segments;
+    }
+  } // namespace Fracture
+} // namespace meshfrac
