@@ -48,6 +48,7 @@ Usage
     /usr/bin/python3 scripts/cj_equilibrium.py --check-fit  # + the interpolated fit every 10 kPa
     /usr/bin/python3 scripts/cj_equilibrium.py --csv FILE # also write the table as CSV
     /usr/bin/python3 scripts/cj_equilibrium.py --p1 50e3 100e3 ...  # other initial pressures
+    /usr/bin/python3 scripts/cj_equilibrium.py --T1 300 --cxx      # another initial temperature
 
 It exits non-zero if the 100 and 180 kPa rows differ from the GRI-Mech 3.0
 reference rows of doc/theory.md section 7 by more than 0.5% in U_CJ, P_CJ or T_CJ
@@ -114,6 +115,11 @@ GAMMA1, W1 = 1.341, 0.0310
 # p1: U_CJ [m/s], P_CJ [Pa], T_CJ [K], gamma, p3 [Pa], c3/U_CJ
 REFERENCE = {100e3: (2374, 3.378e6, 3934, 1.139, 1.247e6, 0.507),
              180e3: (2402, 6.215e6, 4063, 1.142, 2.290e6, 0.507)}
+
+
+def set_initial_temperature(value):
+    global T1
+    T1 = value
 
 
 def molar_mass(species):
@@ -334,12 +340,16 @@ def main():
                         help="the interpolated fit against the equilibrium every 10 kPa over 80..180 kPa")
     parser.add_argument("--csv", help="write the table to this CSV file")
     parser.add_argument("--species", action="store_true", help="print the CJ mole fractions")
+    parser.add_argument("--T1", type=float, default=T1,
+                        help="initial temperature [K] (default 295; the reference rows are for 295 K)")
     args = parser.parse_args()
+    set_initial_temperature(args.T1)
 
-    pressures = sorted(set(args.p1) | set(REFERENCE))
+    reference = REFERENCE if T1 == 295.0 else {}
+    pressures = sorted(set(args.p1) | set(reference))
     rows = {p1: cj_state(p1) for p1 in pressures}
 
-    print("Equilibrium CJ detonation of C2H4 + 3 O2, T1 = 295 K (GRI-Mech 3.0 thermodynamics)\n")
+    print(f"Equilibrium CJ detonation of C2H4 + 3 O2, T1 = {T1:g} K (GRI-Mech 3.0 thermodynamics)\n")
     print("| p1 [kPa] | U_CJ [m/s] | P_CJ [MPa] | T_CJ [K] | rho_CJ [kg/m^3] | gamma_eq at CJ | "
           "gamma_frozen | W_CJ [g/mol] | p3 [MPa] | c3/U_CJ | w2/c_eq - 1 |")
     print("|---|---|---|---|---|---|---|---|---|---|---|")
@@ -353,9 +363,10 @@ def main():
         for p1, r in rows.items():
             print(f"  {p1 / 1e3:.0f} kPa: " + ", ".join(f"{s} {x:.4f}" for s, x in r["x"].items()))
 
-    print("\nAgainst the GRI-Mech 3.0 reference rows (doc/theory.md section 7):")
     ok = True
-    for p1, (U, P, T, gamma, p3, c3) in REFERENCE.items():
+    if reference:
+        print("\nAgainst the GRI-Mech 3.0 reference rows (doc/theory.md section 7):")
+    for p1, (U, P, T, gamma, p3, c3) in reference.items():
         r = rows[p1]
         errors = dict(U=r["U"] / U - 1, P=r["P"] / P - 1, T=r["T"] / T - 1)
         ok &= all(abs(e) < 0.005 for e in errors.values())

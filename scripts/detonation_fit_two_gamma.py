@@ -1,5 +1,10 @@
 #!/usr/bin/python3
-"""Fit of the two-gamma constants of C2H4 + 3 O2 (GasParameters defaults).
+"""The previous single fit of the two-gamma constants of C2H4 + 3 O2.
+
+Superseded as the GasParameters default by the fit per initial pressure
+(GasParameters::equilibrium_fit(), made with scripts/cj_equilibrium.py); these
+constants are still available as numbers (Product gamma = 1.1396, Product molar
+mass = 0.02278, Heat release = 9.582e6, doc/detonation.md).
 
 gamma1 = 1.341 and W1 = 31.0 g/mol are the reactant values of verification.md.
 With constant gammas the model's U_CJ and P_CJ / p1 do not depend on p1, so no

@@ -8,10 +8,11 @@ namespace meshfrac
   {
     TwoGammaGas::TwoGammaGas(const GasParameters &parameters)
       : gas(parameters)
+      , products(parameters.product_constants())
       , R1(universal_gas_constant / parameters.reactant_molar_mass)
-      , R2(universal_gas_constant / parameters.product_molar_mass)
+      , R2(universal_gas_constant / products.molar_mass)
       , cv1(R1 / (parameters.reactant_gamma - 1))
-      , cv2(R2 / (parameters.product_gamma - 1))
+      , cv2(R2 / (products.gamma - 1))
     {
     }
 
@@ -33,11 +34,19 @@ namespace meshfrac
 
 
 
+    const ProductConstants &
+    TwoGammaGas::product_constants() const
+    {
+      return products;
+    }
+
+
+
     CJState
     TwoGammaGas::chapman_jouguet() const
     {
       const double g1   = gas.reactant_gamma;
-      const double g2   = gas.product_gamma;
+      const double g2   = products.gamma;
       const double p1   = gas.initial_pressure;
       const double rho1 = initial_density();
       const double b    = p1 / rho1;
@@ -45,7 +54,7 @@ namespace meshfrac
       const double K    = g2 * g2 / (2 * (g2 * g2 - 1));
 
       const double A = K - 0.5;
-      const double B = 2 * K * b - c1sq / (g1 - 1) - gas.heat_release;
+      const double B = 2 * K * b - c1sq / (g1 - 1) - products.heat_release;
       const double C = K * b * b;
       // B < 0 for any positive heat release, so the larger root is
       // (-B + sqrt(B^2 - 4AC)) / (2A); with q = 0 the discriminant vanishes

@@ -1,10 +1,13 @@
 // CJ state of the default two-gamma model of C2H4 + 3 O2 against the
-// equilibrium values of verification.md (GRI-Mech 3.0) at 100 and 180 kPa:
-// U_CJ and P_CJ within 1.5% (the requirement; the fit of
-// GasParameters gives +-0.6% and +-1.1%: a constant-gamma model cannot follow
-// the pressure dependence of dissociation, so the fit splits the 1.2% and 2.2%
-// spreads of the table), p3/P_CJ and c3/U_CJ within 2%. T_CJ is printed, not
-// checked (the perfect gas misses it by up to 1.6%).
+// equilibrium values of doc/theory.md section 7 (GRI-Mech 3.0, computed in
+// the design notes) at 100 and 180 kPa: U_CJ, P_CJ and T_CJ within 0.5%
+// (the requirement). The default gamma2, W2 and q are the
+// equilibrium fit at p1 (GasParameters::equilibrium_fit()), which
+// reproduces the equilibrium of scripts/cj_equilibrium.py; that computation
+// and the rows here differ by +0.03% to +0.08% (doc/detonation.md), so
+// these errors are printed to 0.01%. p3/P_CJ and c3/U_CJ within 2%: the
+// constant-gamma Taylor-Zeldovich plateau against the equilibrium
+// isentrope's (-0.3% in p3, doc/detonation.md).
 //
 // Mathematical facts, to round-off (1e-12 relative): the computed state
 // satisfies the Rankine-Hugoniot conditions (mass, momentum, energy flux
@@ -16,6 +19,7 @@
 #include "tests.h"
 
 #include <cmath>
+#include <iomanip>
 #include <meshfrac/loading/taylor_zeldovich.h>
 #include <meshfrac/loading/two_gamma_gas.h>
 
@@ -45,15 +49,14 @@ main()
         (cj.plateau_pressure / cj.pressure) / (ref.p3 / ref.P) - 1;
       const double error_c3 =
         (cj.plateau_sound_speed / cj.detonation_speed) / ref.c3_over_U - 1;
-      log << "p1 = " << ref.p1 << " Pa: U_CJ = " << cj.detonation_speed
-          << " m/s (error " << error_U << "), P_CJ = " << cj.pressure
-          << " Pa (error " << error_P << "), T_CJ = " << cj.temperature
-          << " K (error " << error_T << ")\n  p3 = " << cj.plateau_pressure
-          << " Pa, p3/P_CJ error " << error_p3
-          << ", c3/U_CJ = " << cj.plateau_sound_speed / cj.detonation_speed
-          << " (error " << error_c3 << ")\n";
-      log.check(std::abs(error_U) < 0.015, "U_CJ within 1.5%");
-      log.check(std::abs(error_P) < 0.015, "P_CJ within 1.5%");
+      log << std::fixed << std::setprecision(2) << "p1 = " << 1e-3 * ref.p1
+          << " kPa: error in U_CJ " << 100 * error_U << "%, P_CJ "
+          << 100 * error_P << "%, T_CJ " << 100 * error_T
+          << "%\n  error in p3/P_CJ " << 100 * error_p3 << "%, c3/U_CJ "
+          << 100 * error_c3 << "%\n";
+      log.check(std::abs(error_U) < 0.005, "U_CJ within 0.5%");
+      log.check(std::abs(error_P) < 0.005, "P_CJ within 0.5%");
+      log.check(std::abs(error_T) < 0.005, "T_CJ within 0.5%");
       log.check(std::abs(error_p3) < 0.02, "p3/P_CJ within 2%");
       log.check(std::abs(error_c3) < 0.02, "c3/U_CJ within 2%");
 

@@ -120,9 +120,11 @@ main()
 
   // An inert gas with gamma = 1.4 for reactants and products alike.
   GasParameters air;
-  air.reactant_gamma = air.product_gamma = 1.4;
-  air.reactant_molar_mass = air.product_molar_mass = 0.029;
-  air.heat_release                                 = 0;
+  air.reactant_gamma      = 1.4;
+  air.product_gamma       = 1.4;
+  air.reactant_molar_mass = 0.029;
+  air.product_molar_mass  = 0.029;
+  air.heat_release        = 0;
   const TwoGammaGas gas(air);
 
   const GasState     left{1, 0, 1, 1}, right{0.125, 0, 0.1, 1};

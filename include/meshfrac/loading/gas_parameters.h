@@ -2,6 +2,7 @@
 #define meshfrac_loading_gas_parameters_h
 
 #include <deal.II/base/parameter_handler.h>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -10,6 +11,19 @@ namespace meshfrac
 {
   namespace Loading
   {
+    /// The constants of the products in the two-gamma model.
+    struct ProductConstants
+    {
+      /// gamma2.
+      double gamma;
+      /// W2 [kg/mol].
+      double molar_mass;
+      /// q [J/kg].
+      double heat_release;
+    };
+
+
+
     /**
      * Subsection Gas: the initial state and the constants of the perfect-gas
      * "two-gamma" model of the detonable mixture (reactants gamma1, W1;
@@ -19,16 +33,20 @@ namespace meshfrac
      * of the Taylor wave and of the pressure table.
      *
      * The defaults describe stoichiometric C2H4 + 3 O2 at 100 kPa and 295 K.
-     * gamma1 and W1 are the values of verification.md; gamma2, W2 and q are
-     * fitted (scripts/detonation_fit_two_gamma.py, doc/detonation.md): with
-     * constant gammas the model's U_CJ and P_CJ / p1 do not depend on p1, so
-     * gamma2 and q make U_CJ and P_CJ / p1 the geometric means of the
-     * equilibrium values at 100 and 180 kPa (errors +-0.6% and +-1.1%), and
-     * W2, which enters only T_CJ, makes T_CJ the geometric mean of the two
-     * equilibrium temperatures.
+     * gamma1 and W1 are the reactant values of doc/theory.md section 7.
+     * gamma2, W2 and q are by default (entry value "equilibrium fit", an
+     * empty optional here) taken from equilibrium_fit() at the initial
+     * pressure: the two-gamma constants that reproduce the equilibrium CJ
+     * state (U_CJ, P_CJ, T_CJ) of scripts/cj_equilibrium.py, so that the CJ
+     * state follows p1 (doc/detonation.md). A number given for any of the
+     * three is used as a constant at every p1, as before.
      */
     struct GasParameters
     {
+      /// The value of Product gamma, Product molar mass and Heat release
+      /// that selects equilibrium_fit().
+      static constexpr const char *equilibrium_fit_keyword = "equilibrium fit";
+
       /// p1 [Pa].
       double initial_pressure = 100e3;
       /// T1 [K].
@@ -37,12 +55,39 @@ namespace meshfrac
       double reactant_gamma = 1.341;
       /// W1 [kg/mol].
       double reactant_molar_mass = 0.0310;
-      /// gamma2 of the products.
-      double product_gamma = 1.1396;
-      /// W2 [kg/mol].
-      double product_molar_mass = 0.02278;
-      /// q [J/kg], released when reactants become products.
-      double heat_release = 9.582e6;
+      /// gamma2 of the products; empty: the equilibrium fit at p1.
+      std::optional<double> product_gamma;
+      /// W2 [kg/mol]; empty: the equilibrium fit at p1.
+      std::optional<double> product_molar_mass;
+      /// q [J/kg], released when reactants become products; empty: the
+      /// equilibrium fit at p1.
+      std::optional<double> heat_release;
+
+      /**
+       * gamma2, W2 and q in use: each the value set, or else that of
+       * equilibrium_fit(initial_pressure) (which throws an InputError if p1
+       * is outside the fit's range).
+       */
+      ProductConstants
+      product_constants() const;
+
+      /**
+       * The two-gamma fit to the equilibrium Chapman-Jouguet state of
+       * C2H4 + 3 O2 at T1 = 295 K with gamma1 = 1.341 and W1 = 31.0 g/mol
+       * (the defaults): gamma2, W2 and q linear in ln p1 between rows at
+       * 40, 60, ..., 200, 250 and 300 kPa, each row solved in closed form
+       * so that the model's U_CJ, P_CJ and T_CJ are the equilibrium values
+       * of scripts/cj_equilibrium.py (GRI-Mech 3.0 thermodynamics). Between
+       * the rows the model stays within 0.01% of the equilibrium U_CJ and
+       * P_CJ over 80-180 kPa (doc/detonation.md). Throws an InputError for
+       * p1 outside [minimum_fit_pressure, maximum_fit_pressure].
+       */
+      static ProductConstants
+      equilibrium_fit(double initial_pressure);
+
+      /// The range of initial pressures of equilibrium_fit() [Pa].
+      static constexpr double minimum_fit_pressure = 40e3;
+      static constexpr double maximum_fit_pressure = 300e3;
 
       /**
        * Declare subsection Gas inside the subsection that @p prm is in.
@@ -61,7 +106,8 @@ namespace meshfrac
       /**
        * The values as (name, value) pairs with machine-friendly names
        * (initial_pressure, ...), in declaration order, paired with the
-       * entry names: what a pressure table records about its gas.
+       * entry names: what a pressure table records about its gas. gamma2,
+       * W2 and q are the values in use (product_constants()).
        */
       std::vector<std::pair<std::string, double>>
       named_values() const;

@@ -59,6 +59,9 @@ namespace meshfrac
       /// The universal gas constant [J/(mol K)].
       static constexpr double universal_gas_constant = 8.314462618;
 
+      /// The gas of @p parameters; gamma2, W2 and q are
+      /// parameters.product_constants() (the equilibrium fit at p1 unless
+      /// set; throws an InputError if the fit does not cover p1).
       explicit TwoGammaGas(const GasParameters &parameters);
 
       /// Specific gas constant R(Y) [J/(kg K)].
@@ -102,6 +105,10 @@ namespace meshfrac
       const GasParameters &
       parameters() const;
 
+      /// gamma2, W2 and q in use.
+      const ProductConstants &
+      product_constants() const;
+
       /**
        * The CJ state of a detonation in the initial mixture. With
        * w2 = x U the product velocity relative to the front and
@@ -112,16 +119,19 @@ namespace meshfrac
        *   (K - 1/2) U^4 + (2 K b - c1^2/(gamma1-1) - q) U^2 + K b^2 = 0,
        *   K = gamma2^2 / (2 (gamma2^2 - 1)),
        *
-       * whose larger root is the detonation. The plateau follows from
-       * Taylor-Zeldovich (verification.md): c3 = (gamma+1)/2 c_CJ -
+       * whose larger root is the detonation. With the default
+       * (equilibrium-fit) gamma2 and q, U_CJ and P_CJ are the equilibrium
+       * values at p1 (GasParameters::equilibrium_fit()). The plateau follows
+       * from Taylor-Zeldovich (doc/theory.md section 5.3): c3 = (gamma+1)/2 c_CJ -
        * (gamma-1)/2 U_CJ and p3 = P_CJ (c3/c_CJ)^(2 gamma/(gamma-1)).
        */
       CJState
       chapman_jouguet() const;
 
     private:
-      GasParameters gas;
-      double        R1, R2, cv1, cv2;
+      GasParameters    gas;
+      ProductConstants products;
+      double           R1, R2, cv1, cv2;
     };
 
     // ---------------------------- inline functions (the solver's inner loop)
@@ -153,7 +163,7 @@ namespace meshfrac
     inline double
     TwoGammaGas::heat_release() const
     {
-      return gas.heat_release;
+      return products.heat_release;
     }
 
 
@@ -163,7 +173,7 @@ namespace meshfrac
                           const double e,
                           const double Y) const
     {
-      return rho * gas_constant(Y) / cv(Y) * (e - Y * gas.heat_release);
+      return rho * gas_constant(Y) / cv(Y) * (e - Y * products.heat_release);
     }
 
 
@@ -173,7 +183,7 @@ namespace meshfrac
                                  const double p,
                                  const double Y) const
     {
-      return cv(Y) * p / (rho * gas_constant(Y)) + Y * gas.heat_release;
+      return cv(Y) * p / (rho * gas_constant(Y)) + Y * products.heat_release;
     }
 
 
