@@ -7,7 +7,7 @@
 // and the rows here differ by +0.03% to +0.08% (doc/detonation.md), so
 // these errors are printed to 0.01%. p3/P_CJ and c3/U_CJ within 2%: the
 // constant-gamma Taylor-Zeldovich plateau against the equilibrium
-// isentrope's (-0.3% in p3, doc/detonation.md).
+// isentrope's (p3/P_CJ -0.36% and -0.31%, c3/U_CJ +0.19% and +0.16%).
 //
 // Mathematical facts, to round-off (1e-12 relative): the computed state
 // satisfies the Rankine-Hugoniot conditions (mass, momentum, energy flux
@@ -49,8 +49,9 @@ main()
         (cj.plateau_pressure / cj.pressure) / (ref.p3 / ref.P) - 1;
       const double error_c3 =
         (cj.plateau_sound_speed / cj.detonation_speed) / ref.c3_over_U - 1;
-      log << std::fixed << std::setprecision(2) << "p1 = " << 1e-3 * ref.p1
-          << " kPa: error in U_CJ " << 100 * error_U << "%, P_CJ "
+      log << std::fixed << std::setprecision(0) << "p1 = " << 1e-3 * ref.p1
+          << std::setprecision(2) << " kPa: error in U_CJ " << 100 * error_U
+          << "%, P_CJ "
           << 100 * error_P << "%, T_CJ " << 100 * error_T
           << "%\n  error in p3/P_CJ " << 100 * error_p3 << "%, c3/U_CJ "
           << 100 * error_c3 << "%\n";

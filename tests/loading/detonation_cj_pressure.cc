@@ -80,8 +80,9 @@ main()
       log << std::setprecision(0) << "p1 = " << 1e-3 * ref.p1
           << " kPa: U_CJ = " << cj.detonation_speed << " m/s (error "
           << std::setprecision(2) << 100 * error_U
-          << "%), P_CJ = " << 1e-6 * cj.pressure << " MPa (error "
-          << 100 * error_P << "%)\n";
+          << "%), P_CJ = " << std::setprecision(3) << 1e-6 * cj.pressure
+          << " MPa (error " << std::setprecision(2) << 100 * error_P
+          << "%)\n";
       log.check(std::abs(error_U) < 0.005 && std::abs(error_P) < 0.005,
                 "U_CJ and P_CJ within 0.5% of the equilibrium");
     }
