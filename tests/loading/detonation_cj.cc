@@ -1,7 +1,7 @@
 // CJ state of the default two-gamma model of C2H4 + 3 O2 against the
 // equilibrium values of doc/verification.md section 6.1 (GRI-Mech 3.0; also
-// scripts/cj_equilibrium.py) at 100 and 180 kPa: U_CJ, P_CJ and T_CJ within 0.5%
-// (the requirement). The default gamma2, W2 and q are the
+// scripts/cj_equilibrium.py) at 100 and 180 kPa: U_CJ, P_CJ and T_CJ within
+// 0.5% (the requirement). The default gamma2, W2 and q are the
 // equilibrium fit at p1 (GasParameters::equilibrium_fit()), which
 // reproduces the equilibrium of scripts/cj_equilibrium.py; that computation
 // and the rows here differ by +0.03% to +0.08% (doc/detonation.md), so
