@@ -84,3 +84,14 @@ option(MESHFRAC_BENCHMARKS
 if(MESHFRAC_BENCHMARKS)
   add_subdirectory(benchmarks)
 endif()
+
+# The API reference (doc/Doxyfile.in): `make doc`, if doxygen is installed.
+find_package(Doxygen QUIET)
+if(DOXYGEN_FOUND)
+  configure_file(${CMAKE_SOURCE_DIR}/doc/Doxyfile.in
+                 ${CMAKE_BINARY_DIR}/doc/Doxyfile @ONLY)
+  add_custom_target(doc
+    COMMAND ${DOXYGEN_EXECUTABLE} ${CMAKE_BINARY_DIR}/doc/Doxyfile
+    WORKING_DIRECTORY ${CMAKE_BINARY_DIR}
+    COMMENT "Doxygen: build/doc/html/index.html")
+endif()
