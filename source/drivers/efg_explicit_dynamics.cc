@@ -113,8 +113,10 @@ namespace meshfrac
 
       /**
        * The crack-tip model's start in the tube of @p parameters: the wall's
-       * mid-surface and the notch, whose ends are the tips. Its ligament is
-       * not cut: the criterion at the points breaks it.
+       * mid-surface and, with Notch as crack, the notch as a through crack
+       * along its centre line, cut now, its ends the tips (else no crack:
+       * the criterion at the points starts cracks where the ligament
+       * breaks, and their tips run); the material's Rayleigh speed.
        */
       Fracture::CrackTipSetup
       tube_crack_tips(const Parameters &parameters)
@@ -125,10 +127,11 @@ namespace meshfrac
                                                        geometry.outer_radius());
         const double r =
           0.5 * (geometry.inner_radius() + geometry.outer_radius());
-        setup.cracks.push_back({{Point<3>(geometry.notch_start(), r, 0),
-                                 Point<3>(geometry.notch_end(), r, 0)},
-                                true,
-                                false});
+        if (geometry.has_notch() && parameters.fracture.notch_as_crack)
+          setup.cracks.push_back({{Point<3>(geometry.notch_start(), r, 0),
+                                   Point<3>(geometry.notch_end(), r, 0)},
+                                  true,
+                                  true});
         setup.rayleigh_speed = plane_stress_rayleigh_speed(parameters.material);
         return setup;
       }
@@ -182,9 +185,8 @@ namespace meshfrac
           if (!parameters.fracture.enable)
             return;
           const bool with_tips =
-            geometry.has_notch() &&
             parameters.fracture.propagation ==
-              Fracture::FractureParameters::Propagation::crack_tip_opening_angle;
+            Fracture::FractureParameters::Propagation::crack_tip_opening_angle;
           const Fracture::CrackTipSetup tips = tube_crack_tips(parameters);
           model = std::make_unique<Fracture::FractureModel>(
             parameters.fracture,

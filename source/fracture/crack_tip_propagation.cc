@@ -37,6 +37,7 @@ namespace meshfrac
                       parameters.maximum_crack_speed :
                       setup.rayleigh_speed)
       , depth(setup.reading_depth)
+      , exclusion(parameters.opening_distance + segment_length)
       , through_cracks(setup.surface, segment_length, 0.25 * segment_length)
     {
       AssertThrow(speed_limit > 0,
@@ -48,6 +49,23 @@ namespace meshfrac
           if (crack.cut)
             cuts.insert(cuts.end(), segments.begin(), segments.end());
         }
+    }
+
+
+
+    std::vector<ThroughCracks::Segment>
+    CrackTipPropagation::nucleate(const Point<3>     &x,
+                                  const Tensor<1, 3> &normal,
+                                  const double        time)
+    {
+      if (through_cracks.distance_to_cracks(x) < exclusion)
+        return {};
+      const MidSurface  &surface = through_cracks.surface();
+      const Tensor<1, 3> nu      = surface.normal(x);
+      const Tensor<1, 3> n       = normal - (normal * nu) * nu;
+      if (n.norm() < 1e-6 * normal.norm())
+        return {}; // a principal plane parallel to the wall: no through crack
+      return through_cracks.add_seed(x, cross_product_3d(nu, n / n.norm()), time);
     }
 
 

@@ -471,11 +471,19 @@ namespace meshfrac
           const std::vector<CandidateRecord> candidates = sorted_candidates(
             Utilities::MPI::all_gather(comm, candidate_records(rank)));
           for (const CandidateRecord &record : candidates)
-            insert(facet_of(record, time),
-                   record[9] == rank ? static_cast<unsigned int>(record[10]) :
-                                       numbers::invalid_unsigned_int,
-                   record[11] != 0,
-                   regions);
+            if (tips)
+              {
+                // With crack tips the criterion only starts cracks.
+                const CrackFacet facet = facet_of(record, time);
+                cut_segments(tips->nucleate(facet.centre, facet.normal, time),
+                             regions);
+              }
+            else
+              insert(facet_of(record, time),
+                     record[9] == rank ? static_cast<unsigned int>(record[10]) :
+                                         numbers::invalid_unsigned_int,
+                     record[11] != 0,
+                     regions);
         }
       if (tips)
         cut_segments(tips->evaluate(body, time), regions);

@@ -199,6 +199,16 @@ namespace meshfrac
           Double(),
           "[m] The length by which a tip advances; 0: half the mean "
           "support radius of the particles at the tip.");
+        prm.declare_entry(
+          "Notch as crack",
+          "true",
+          Bool(),
+          "With Propagation = crack tip opening angle: true takes the "
+          "notch's ligament as broken from the start (a 0.33 mm ligament "
+          "under a notch 63% of the wall deep yields and tears as soon as the "
+          "detonation arrives), so that the notch is a through crack whose "
+          "ends are the first crack tips; false leaves the ligament to the "
+          "Criterion at the points, which starts cracks where it breaks.");
       }
       prm.leave_subsection();
     }
@@ -238,6 +248,7 @@ namespace meshfrac
         branching_half_angle =
           prm.get_double("Branching half-angle") * M_PI / 180;
         crack_segment_length = prm.get_double("Crack segment length");
+        notch_as_crack       = prm.get_bool("Notch as crack");
       }
       prm.leave_subsection();
       require_input(critical_stress_factor > 0,

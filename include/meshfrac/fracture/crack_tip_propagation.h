@@ -77,6 +77,19 @@ namespace meshfrac
       }
 
       /**
+       * A crack starts at @p x (a point where the nucleation criterion is
+       * met, at @p time) normal to the reference unit vector @p normal (of
+       * the max principal stress): a seed of one segment across it in the
+       * wall, with a tip at each end, unless @p x lies within the opening
+       * distance plus a segment of a crack (whose tips grow by the
+       * criterion instead). Returns the seed's segment (to cut), if any.
+       */
+      std::vector<ThroughCracks::Segment>
+      nucleate(const dealii::Point<3>     &x,
+               const dealii::Tensor<1, 3> &normal,
+               double                      time);
+
+      /**
        * Read the faces of every active tip of @p body at @p time and advance
        * (or split) the tips that meet the criterion; tips whose new position
        * lies outside the body stop. Returns the new segments. Collective.
@@ -133,6 +146,8 @@ namespace meshfrac
       const double                        half_angle;
       const double                        speed_limit;
       const double                        depth;
+      /// No crack starts this close to another [m].
+      const double                        exclusion;
       ThroughCracks                       through_cracks;
       std::vector<ThroughCracks::Segment> cuts;
       double                              fastest            = 0;

@@ -93,6 +93,9 @@ namespace meshfrac
       /// The length by which a tip advances [m]; 0: half the mean support
       /// radius at the tip's start.
       double crack_segment_length = 0;
+      /// Is a notch a through crack from the start (its ligament taken as
+      /// broken, its ends the first tips)?
+      bool notch_as_crack = true;
       /// @}
 
       /// The critical max principal stress: Critical stress factor x
