@@ -20,15 +20,25 @@ namespace meshfrac
    */
   struct Parameters
   {
+    /// Directory for all output of the run (created if needed).
     std::string                   output_directory = "output/short_notch";
+    /// Subsection Geometry (with Geometry/Mesh).
     Geometry::GeometryParameters  geometry;
+    /// Subsection Solver.
     SolverParameters              solver;
+    /// Subsection Material.
     Material::MaterialParameters  material;
+    /// Subsection Loading (with Loading/Gas).
     Loading::LoadingParameters    loading;
+    /// Subsection Boundary conditions.
     BoundaryConditionParameters   boundary_conditions;
+    /// Subsection Fracture.
     Fracture::FractureParameters  fracture;
+    /// Subsection Output.
     Postprocess::OutputParameters output;
+    /// Subsection EFG.
     EFG::EFGParameters            efg;
+    /// Subsection Explicit dynamics.
     TimeIntegration::ExplicitDynamicsParameters explicit_dynamics;
 
     /// Declare every entry of meshfrac's parameter file in @p prm.

@@ -23,6 +23,7 @@ namespace meshfrac
     /// The analysis (Solver/Analysis).
     enum class Analysis
     {
+      /// Explicit central-difference dynamics.
       explicit_dynamics,
       /// Static linear elasticity.
       static_linear
@@ -31,10 +32,13 @@ namespace meshfrac
     /// The names of the choices in the parameter file.
     static const ChoiceNames<Method> &
     method_names();
+    /// The names of the analyses in the parameter file.
     static const ChoiceNames<Analysis> &
     analysis_names();
 
+    /// The discretisation (Solver/Method).
     Method   method   = Method::efg;
+    /// The analysis (Solver/Analysis).
     Analysis analysis = Analysis::explicit_dynamics;
     /// End of the simulated time [s]; 0 = build the mesh, write it, stop.
     double end_time = 3e-4;
@@ -73,6 +77,8 @@ namespace meshfrac
     static const ChoiceNames<AxialConstraint> &
     axial_constraint_names();
 
+    /// The axial support of the tube's ends (Boundary conditions/Axial
+    /// constraint).
     AxialConstraint axial_constraint = AxialConstraint::free;
 
     /// Are the ends held axially?

@@ -16,6 +16,7 @@ namespace meshfrac
   class InputError : public std::runtime_error
   {
   public:
+    /// An error with the one-line @p message.
     explicit InputError(const std::string &message)
       : std::runtime_error(message)
     {

@@ -20,14 +20,21 @@ namespace meshfrac
     template <int dim>
     struct ConditioningReport
     {
+      /// Number of evaluation points.
       unsigned long long n_points   = 0;
+      /// Points with linear MLS on enlarged supports (MLSStatus::enlarged).
       unsigned long long n_enlarged = 0;
+      /// Points with Shepard functions (MLSStatus::shepard).
       unsigned long long n_shepard  = 0;
+      /// Points dropped because no particle sees them (MLSStatus::removed).
       unsigned long long n_removed  = 0;
+      /// Smallest reciprocal condition number of an accepted (regular or
+      /// enlarged) moment matrix; infinity if there is none.
       double             min_rcond  = std::numeric_limits<double>::infinity();
       /// Up to max_examples flagged points.
       std::vector<dealii::Point<dim>> examples;
 
+      /// The number of flagged points kept in examples.
       static constexpr unsigned int max_examples = 5;
 
       /// True if any point needed a fallback.

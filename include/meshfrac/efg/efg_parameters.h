@@ -18,7 +18,9 @@ namespace meshfrac
       /// Where the particles are (EFG/Particle placement).
       enum class ParticlePlacement
       {
+        /// The vertices of the background mesh.
         mesh_vertices,
+        /// The centres of the background cells.
         cell_centres
       };
 
@@ -35,12 +37,14 @@ namespace meshfrac
       /// The names of the choices in the parameter file.
       static const ChoiceNames<ParticlePlacement> &
       particle_placement_names();
+      /// The names of the integration choices in the parameter file.
       static const ChoiceNames<Integration> &
       integration_names();
 
       /// Support radius = factor x local particle spacing (doc/theory.md
       /// section 2.3).
       double            support_factor     = 2.0;
+      /// Where the particles are (EFG/Particle placement).
       ParticlePlacement particle_placement = ParticlePlacement::mesh_vertices;
       /// Gauss points per direction on the background cells and faces.
       unsigned int quadrature_order = 2;
@@ -82,7 +86,6 @@ namespace meshfrac
       /// Up to this many unknowns the static solver factorises (direct).
       unsigned int direct_solver_limit = 30000;
 
-      /// Declare subsection EFG in @p prm.
       /// The face quadrature order in use.
       unsigned int
       face_order() const
@@ -91,6 +94,7 @@ namespace meshfrac
                                            quadrature_order;
       }
 
+      /// Declare subsection EFG in @p prm.
       static void
       declare(dealii::ParameterHandler &prm);
 

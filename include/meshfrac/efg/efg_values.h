@@ -23,9 +23,14 @@ namespace meshfrac
     template <int dim>
     struct PointSupport
     {
+      /// Number of particles in the support.
       unsigned int                  n;
+      /// Their indices in the group's particles
+      /// (EFGValues::particle_indices()).
       const unsigned int           *local;
+      /// Their shape function values N.
       const double                 *values;
+      /// Their shape function gradients Grad N.
       const dealii::Tensor<1, dim> *gradients;
     };
 
@@ -48,9 +53,11 @@ namespace meshfrac
     class EFGValues
     {
     public:
+      /// The active cells of the background mesh.
       using cell_iterator =
         dealii::TriaActiveIterator<dealii::CellAccessor<dim, dim>>;
 
+      /// Read the shape data of @p table, which must outlive this object.
       explicit EFGValues(const ShapeTable<dim> &table)
         : table(table)
       {
@@ -84,18 +91,21 @@ namespace meshfrac
         dense_valid = false;
       }
 
+      /// Number of points of the selected group.
       unsigned int
       n_quadrature_points() const
       {
         return n_points;
       }
 
+      /// Quadrature weight times Jacobian determinant at point @p q.
       double
       JxW(const unsigned int q) const
       {
         return table.JxW[first_point + q];
       }
 
+      /// Position of point @p q.
       const dealii::Point<dim> &
       quadrature_point(const unsigned int q) const
       {
@@ -109,6 +119,7 @@ namespace meshfrac
         return table.normals[first_point + q];
       }
 
+      /// Which shape functions point @p q has (MLS or a fallback).
       MLSStatus
       status(const unsigned int q) const
       {

@@ -44,6 +44,7 @@ namespace meshfrac
         return fallback_factor;
       }
 
+      /// The particles searched.
       const ParticleSet<dim> &
       get_particles() const
       {

@@ -87,18 +87,21 @@ namespace meshfrac
         return positions;
       }
 
+      /// Volume of local particle @p i [m^3].
       double
       volume(const unsigned int i) const
       {
         return volumes[i];
       }
 
+      /// Support radius of local particle @p i [m].
       double
       support_radius(const unsigned int i) const
       {
         return radii[i];
       }
 
+      /// All support radii (owned, then ghosts) [m].
       const std::vector<double> &
       get_support_radii() const
       {
@@ -159,6 +162,7 @@ namespace meshfrac
         return region;
       }
 
+      /// The communicator of the background mesh (of build() or reinit()).
       MPI_Comm
       get_communicator() const
       {

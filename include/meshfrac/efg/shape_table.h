@@ -86,12 +86,14 @@ namespace meshfrac
       void
       put_nearest_entries_first(unsigned int n_nearest);
 
+      /// Number of groups.
       unsigned int
       n_groups() const
       {
         return group_point_start.size() - 1;
       }
 
+      /// Number of evaluation points (of all groups).
       unsigned int
       n_points() const
       {
@@ -126,19 +128,40 @@ namespace meshfrac
         return report;
       }
 
-      // Raw CSR arrays, read by EFGValues.
+      /// @name Raw CSR arrays, read by EFGValues
+      /** @{ */
+      /// Group g has the points [group_point_start[g], group_point_start[g+1]);
+      /// n_groups() + 1 entries.
       std::vector<unsigned int>           group_point_start;
+      /// Group g has the particles group_particles[i], i in
+      /// [group_particle_start[g], group_particle_start[g+1]).
       std::vector<unsigned int>           group_particle_start;
+      /// Per group: the sorted union of the local particle indices of its
+      /// points' supports.
       std::vector<unsigned int>           group_particles;
+      /// Position of each point.
       std::vector<dealii::Point<dim>>     points;
+      /// Quadrature weight times Jacobian determinant of each point (the given
+      /// weight for reinit_points()).
       std::vector<double>                 JxW;
+      /// Outward unit normal of each point (boundary faces only; empty
+      /// otherwise).
       std::vector<dealii::Tensor<1, dim>> normals;
+      /// Which shape functions each point has (MLS or a fallback).
       std::vector<MLSStatus>              status;
+      /// Reciprocal condition number estimate of each point's last MLS moment
+      /// matrix (of the enlarged supports if the regular ones failed; 0 if
+      /// it had too few particles or was not positive definite).
       std::vector<double>                 rcond;
+      /// Point q has the entries [entry_start[q], entry_start[q+1]).
       std::vector<unsigned int>           entry_start;
+      /// Per entry: the index of its particle in its group's group_particles.
       std::vector<unsigned int>           entry_local;
+      /// Per entry: the shape function value N.
       std::vector<double>                 values;
+      /// Per entry: the shape function gradient Grad N.
       std::vector<dealii::Tensor<1, dim>> gradients;
+      /** @} */
 
     private:
       /// Compute the groups flagged in @p recompute, copy the others.

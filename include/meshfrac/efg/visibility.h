@@ -62,7 +62,9 @@ namespace meshfrac
       /// (zero for a void).
       struct ObstaclePoint
       {
+        /// The point on the obstacle.
         dealii::Point<dim>     point;
+        /// The facet's unit normal; zero for a void.
         dealii::Tensor<1, dim> normal;
       };
 

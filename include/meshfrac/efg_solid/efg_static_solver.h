@@ -44,12 +44,16 @@ namespace meshfrac
       unsigned int n_unseen_particles = 0;
       /// |part of the load vector along free rigid modes| / |load vector|.
       double             load_imbalance      = 0;
+      /// Number of particles on all ranks.
       unsigned long long n_particles         = 0;
+      /// Number of cell quadrature points on all ranks.
       unsigned long long n_quadrature_points = 0;
       /// Sum of the cell quadrature weights JxW.
       double material_volume = 0;
       /// Average number of particles in a cell quadrature point's support.
       double average_support            = 0;
+      /// Bytes of shape data and geometry per cell quadrature point (average
+      /// over all ranks).
       double bytes_per_quadrature_point = 0;
     };
 
@@ -95,12 +99,16 @@ namespace meshfrac
     class EFGStaticSolver
     {
     public:
+      /// The space dimension.
       static constexpr int dim = 3;
+      /// A vector field of the position (displacement, body force).
       using VectorFunction =
         std::function<dealii::Tensor<1, dim>(const dealii::Point<dim> &)>;
+      /// A traction of the position and the outward unit @p normal.
       using TractionFunction = std::function<
         dealii::Tensor<1, dim>(const dealii::Point<dim> &,
                                const dealii::Tensor<1, dim> &normal)>;
+      /// A tensor field of the position (a displacement gradient).
       using GradientFunction =
         std::function<dealii::Tensor<2, dim>(const dealii::Point<dim> &)>;
 
@@ -116,12 +124,14 @@ namespace meshfrac
 
       ~EFGStaticSolver();
 
+      /// The particles (modifiable before solve()).
       EFG::ParticleSet<dim> &
       particles()
       {
         return particle_set;
       }
 
+      /// The particles.
       const EFG::ParticleSet<dim> &
       particles() const
       {
@@ -146,6 +156,7 @@ namespace meshfrac
       add_traction(dealii::types::boundary_id boundary,
                    const TractionFunction    &traction);
 
+      /// Apply the body force @p force per unit volume [N/m^3].
       void
       set_body_force(const VectorFunction &force);
 

@@ -39,7 +39,9 @@ namespace meshfrac
       /// A bond of owned particle @p owned to local particle @p partner.
       struct BrokenBond
       {
+        /// Local index of the owned particle.
         unsigned int owned;
+        /// Local index of the partner particle (owned or ghost).
         unsigned int partner;
         /// Is it counted on this rank (stored on two ranks, counted once)?
         bool counted;
@@ -89,6 +91,7 @@ namespace meshfrac
             f(partner[b]);
       }
 
+      /// The particle set of build().
       const EFG::ParticleSet<3> &
       get_particles() const
       {

@@ -55,6 +55,9 @@ namespace meshfrac
       /// with the crack's normal.
       struct Share
       {
+        /** @var cosine
+         * The cosine of the bond's angle with the crack's normal. */
+        /// The crack area the bond stands for [m^2].
         double area, cosine;
       };
 

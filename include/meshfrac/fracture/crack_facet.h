@@ -19,10 +19,14 @@ namespace meshfrac
      */
     struct CrackFacet
     {
+      /// Number of corners of the polygon.
       static constexpr unsigned int n_vertices = 8;
 
+      /// The centre of the polygon (the failed point) [m].
       dealii::Point<3>     centre;
+      /// Unit normal of the facet's plane.
       dealii::Tensor<1, 3> normal;
+      /// Circumradius of the polygon [m].
       double               radius = 0;
       /// Time at which the point failed [s].
       double time = 0;

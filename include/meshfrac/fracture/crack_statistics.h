@@ -18,8 +18,9 @@ namespace meshfrac
       /// one layer of quadrature points thick [m^2].
       double area = 0;
       /// How far the failed points reach beyond the reference interval
-      /// (the notch) towards x = 0 and towards the far end [m] (>= 0).
+      /// (the notch) towards x = 0 [m] (>= 0).
       double upstream   = 0;
+      /// How far they reach beyond it towards the far end [m] (>= 0).
       double downstream = 0;
       /// Angular range covered by the failed points [degrees].
       double angle_degrees = 0;

@@ -60,7 +60,9 @@ namespace meshfrac
       /// What the criterion makes of a tip's face displacements.
       struct Evaluation
       {
-        /// The fitted slopes of the opening and of the sliding.
+        /** @var sliding_slope
+         * The fitted slope of the sliding. */
+        /// The fitted slope of the opening.
         double opening_slope = 0, sliding_slope = 0;
         /// The kink angle theta_c [rad] (0 for a closed crack).
         double kink_angle = 0;

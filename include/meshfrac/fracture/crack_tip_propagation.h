@@ -26,6 +26,7 @@ namespace meshfrac
       /// mid-surface.
       struct InitialCrack
       {
+        /// The polyline's points, in order [m].
         std::vector<dealii::Point<3>> points;
         /// A tip at the first point too (not only at the last).
         bool both_ends = true;
@@ -34,7 +35,9 @@ namespace meshfrac
         bool cut = false;
       };
 
+      /// The wall's mid-surface, on which the tips move.
       MidSurface                surface;
+      /// The cracks and notches at the start.
       std::vector<InitialCrack> cracks;
       /// The plane-stress Rayleigh speed of the material [m/s].
       double rayleigh_speed = 0;

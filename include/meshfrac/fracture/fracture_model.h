@@ -128,6 +128,7 @@ namespace meshfrac
         double quadrature_stress = 0;
         /// Max principal value of the smoothed stress [Pa].
         double smoothed_stress = 0;
+        /// Equivalent plastic strain of the quadrature points.
         double plastic_strain  = 0;
       };
 
@@ -143,6 +144,7 @@ namespace meshfrac
         return all_facets;
       }
 
+      /// The bonds between the particles.
       const BondNetwork &
       bonds() const
       {

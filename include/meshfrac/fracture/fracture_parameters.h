@@ -18,7 +18,9 @@ namespace meshfrac
       /// Where a point fails (Fracture/Criterion).
       enum class Criterion
       {
+        /// The max principal Cauchy stress reaches critical_stress().
         max_principal_stress,
+        /// The equivalent plastic strain reaches critical_plastic_strain.
         equivalent_plastic_strain,
         /// Whichever of the two is met first.
         stress_or_plastic_strain
@@ -47,15 +49,24 @@ namespace meshfrac
       /// The names of the choices in the parameter file.
       static const ChoiceNames<Criterion> &
       criterion_names();
+      /// The names of the propagation models in the parameter file.
       static const ChoiceNames<Propagation> &
       propagation_names();
+      /// The names of the criterion stresses in the parameter file.
       static const ChoiceNames<CriterionStress> &
       criterion_stress_names();
 
+      /// Break bonds between particles where the criterion is met
+      /// (Fracture/Enable).
       bool            enable                  = true;
+      /// Where a point fails (Fracture/Criterion).
       Criterion       criterion               = Criterion::max_principal_stress;
+      /// The stress that the max principal stress criterion reads.
       CriterionStress criterion_stress        = CriterionStress::smoothed;
+      /// Points fail where the max principal stress reaches this factor times
+      /// Material/Yield stress.
       double          critical_stress_factor  = 3.0;
+      /// The critical equivalent plastic strain.
       double          critical_plastic_strain = 1.0;
       /// Relative half-width of the uniform scatter of the critical value.
       double critical_value_scatter = 0;
@@ -78,7 +89,8 @@ namespace meshfrac
       double fragment_mass_fraction = 1e-3;
 
       /// @name The crack-tip model (Propagation = crack tip opening angle)
-      /// @{
+      /** @{ */
+      /// How a crack grows (Fracture/Propagation).
       Propagation propagation = Propagation::crack_tip_opening_angle;
       /// psi_c [rad] (the entry is in degrees).
       double critical_opening_angle = 5.5 * 3.14159265358979323846 / 180;

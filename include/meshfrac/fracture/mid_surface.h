@@ -21,9 +21,12 @@ namespace meshfrac
     class MidSurface
     {
     public:
+      /// The kind of surface.
       enum class Shape
       {
+        /// A plane (see plane()).
         plane,
+        /// A cylinder about the x axis (see cylinder()).
         cylinder
       };
 
@@ -39,12 +42,14 @@ namespace meshfrac
       static MidSurface
       cylinder(double inner_radius, double outer_radius);
 
+      /// The kind of surface.
       Shape
       shape() const
       {
         return surface_shape;
       }
 
+      /// The thickness of the wall [m].
       double
       thickness() const
       {

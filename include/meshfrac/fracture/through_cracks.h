@@ -32,8 +32,9 @@ namespace meshfrac
       /// A crack tip.
       struct Tip
       {
-        /// The tip's position on the mid-surface and its unit direction.
+        /// The tip's position on the mid-surface.
         dealii::Point<3>     position;
+        /// The tip's unit direction (tangent to the mid-surface).
         dealii::Tensor<1, 3> direction;
         /// The direction of the crack when the tip was born.
         dealii::Tensor<1, 3> initial_direction;
@@ -41,7 +42,11 @@ namespace meshfrac
         std::vector<dealii::Point<3>> path;
         /// False once the tip has joined another crack or left the body.
         bool active = true;
-        /// When the tip was born, advanced last and the time before [s].
+        /** @var last_advance
+         * When the tip advanced last (when it was born if never) [s]. */
+        /** @var previous_advance
+         * The last_advance before the last advance [s]. */
+        /// When the tip was born [s].
         double born = 0, last_advance = 0, previous_advance = 0;
         /// The arc length the tip has grown [m].
         double grown = 0;
@@ -53,6 +58,10 @@ namespace meshfrac
       /// A segment of crack: it cuts the wall between two surface points.
       struct Segment
       {
+        /** @var b
+         * The end at which the segment stops (an advanced tip's new
+         * position). */
+        /// The end at which the segment starts.
         dealii::Point<3> a, b;
         /// When it was cut [s].
         double time = 0;
@@ -66,12 +75,14 @@ namespace meshfrac
                     double            segment_length,
                     double            join_distance);
 
+      /// The mid-surface on which the cracks run.
       const MidSurface &
       surface() const
       {
         return mid_surface;
       }
 
+      /// The length of a segment [m].
       double
       segment_length() const
       {
@@ -95,6 +106,7 @@ namespace meshfrac
                const dealii::Tensor<1, 3> &direction,
                double                      time);
 
+      /// All tips so far, active or not (a branch appends its second tip).
       const std::vector<Tip> &
       tips() const
       {
@@ -112,7 +124,9 @@ namespace meshfrac
       /// direction (towards the tip) there.
       struct PathPoint
       {
+        /// The point of the path.
         dealii::Point<3>     point;
+        /// The path's unit direction there, towards the tip.
         dealii::Tensor<1, 3> direction;
       };
 

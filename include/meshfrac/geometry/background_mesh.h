@@ -48,8 +48,9 @@ namespace meshfrac
       double material_volume = 0;
       /// Area of the boundary faces of each boundary id.
       std::map<dealii::types::boundary_id, double> boundary_areas;
-      /// Smallest and largest cell diameter.
+      /// Smallest cell diameter [m].
       double min_cell_diameter = 0;
+      /// Largest cell diameter [m].
       double max_cell_diameter = 0;
     };
 

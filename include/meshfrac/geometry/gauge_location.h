@@ -12,7 +12,9 @@ namespace meshfrac
     /// A point of the tube's wall and the hoop direction there.
     struct GaugeLocation
     {
+      /// The point of the wall [m].
       dealii::Point<3>     point;
+      /// The unit hoop direction e_theta there.
       dealii::Tensor<1, 3> hoop_direction;
     };
 

@@ -15,19 +15,37 @@ namespace meshfrac
      */
     struct GeometryParameters
     {
+      /// Outer diameter of the tube [m].
       double outer_diameter       = 0.0413;
+      /// Wall thickness of the tube [m].
       double wall_thickness       = 0.00089;
+      /// Length of the tube [m]; it runs from x = 0 (the ignition end) to x =
+      /// tube_length.
       double tube_length          = 0.914;
+      /// Axial length of the external notch [m]; 0: no notch.
       double notch_length         = 0.0254;
+      /// Depth of the notch below the outer surface [m].
       double notch_depth          = 0.00056;
+      /// Width of the slot [m]: its flanks are the planes z = +-width/2.
       double notch_width          = 0.0003;
+      /// Axial position of the notch centre [m], measured from x = 0.
       double notch_axial_position = 0.457;
 
+      /// Number of hexahedral cell layers through the wall.
       unsigned int cells_through_thickness = 2;
+      /// Number of cells across the width of the slot (and of the ligament
+      /// below it).
       unsigned int cells_across_notch      = 1;
+      /// Target cell size [m] around the circumference everywhere and axially
+      /// along the notch and the refined zone.
       double       cell_size               = 1e-3;
+      /// Axial cell size far from the notch [m]; 0: uniform (cell_size).
       double       far_field_cell_size     = 4e-3;
+      /// Ratio of the lengths of axially neighbouring cells in the graded zone
+      /// (>= 1).
       double       grading_ratio           = 1.15;
+      /// Axial length [m] on each side of the notch (or of the tube centre
+      /// without a notch) that keeps cell_size before the grading starts.
       double       refined_zone_length     = 0.03;
       /// Times the background cells near the notch are halved (deal.II
       /// refinement after reading the gmsh mesh).
@@ -51,12 +69,14 @@ namespace meshfrac
       void
       validate() const;
 
+      /// Outer radius of the tube [m].
       double
       outer_radius() const
       {
         return 0.5 * outer_diameter;
       }
 
+      /// Inner radius of the tube [m].
       double
       inner_radius() const
       {
@@ -70,18 +90,21 @@ namespace meshfrac
         return outer_radius() - notch_depth;
       }
 
+      /// Does the tube have a notch (notch_length > 0)?
       bool
       has_notch() const
       {
         return notch_length > 0;
       }
 
+      /// Axial position of the notch's end nearer the ignition end [m].
       double
       notch_start() const
       {
         return notch_axial_position - 0.5 * notch_length;
       }
 
+      /// Axial position of the notch's end farther from the ignition end [m].
       double
       notch_end() const
       {

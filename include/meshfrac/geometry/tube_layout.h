@@ -16,7 +16,10 @@ namespace meshfrac
     class GmshSession
     {
     public:
+      /// Initialize gmsh (terminal output off) and add the model
+      /// @p model_name.
       explicit GmshSession(const std::string &model_name);
+      /// Finalize gmsh.
       ~GmshSession();
       GmshSession(const GmshSession &) = delete;
       GmshSession &
@@ -37,6 +40,7 @@ namespace meshfrac
       std::vector<int> band_cells;
       /// Width of the slot sector (the real slot, or one cell without notch).
       double slot_sector_width;
+      /// Cells across the slot sector.
       int    slot_sector_cells;
       /// Cells along each half of the rest of the circumference.
       int half_cells;
@@ -54,7 +58,10 @@ namespace meshfrac
      */
     struct AxialSegment
     {
+      /// Axial length of the segment [m].
       double              length;
+      /// Cumulative positions of its cell boundaries over its length, in
+      /// (0, 1] (the gmsh extrusion heights; the last is 1).
       std::vector<double> heights;
     };
 
@@ -73,7 +80,17 @@ namespace meshfrac
      */
     struct TubeCircle
     {
+      /** @var minus
+       * The point at z = -w/2. */
+      /** @var pi
+       * The point at angle pi (y = -radius, z = 0). */
+      /// The point at z = +w/2 (y > 0).
       int plus, minus, pi;
+      /** @var upper
+       * The arc from plus to pi (z > 0). */
+      /** @var lower
+       * The arc from pi to minus (z < 0). */
+      /// The arc of the slot sector, from minus to plus.
       int slot, upper, lower;
     };
 

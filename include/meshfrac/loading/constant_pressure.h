@@ -15,6 +15,7 @@ namespace meshfrac
     class ConstantPressure : public PressureHistory
     {
     public:
+      /// The value @p pressure [Pa], reached at @p ramp_time [s].
       ConstantPressure(double pressure, double ramp_time);
 
       double

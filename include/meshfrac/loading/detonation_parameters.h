@@ -18,10 +18,13 @@ namespace meshfrac
      */
     struct DetonationParameters
     {
+      /// Directory for the output (created if needed).
       std::string   output_directory = "output/detonation";
+      /// Subsection Gas.
       GasParameters gas;
       /// Numerics and reaction (burn speed: set from the CJ state).
       EulerSettings euler;
+      /// Simulated time [s].
       double        end_time = 1e-3;
       /// Arrhenius: length of the burnt CJ-state driver at x = 0 [m].
       double ignition_length = 0.002;
@@ -31,7 +34,9 @@ namespace meshfrac
       double output_interval = 1e-6;
       /// Stations of the p(t) plot [m].
       std::vector<double> plot_stations;
+      /// Write the PNG plots (with scripts/plot_detonation.py)?
       bool                plot = true;
+      /// The Python interpreter (with matplotlib) for the plots.
       std::string         python;
       /// Wall-clock seconds between progress lines.
       double progress_interval = 10;

@@ -20,7 +20,9 @@ namespace meshfrac
      */
     struct DetonationResult
     {
+      /// The Chapman-Jouguet state of the gas.
       CJState       cj;
+      /// The wall pressure p(x, t) at the stations.
       PressureTable table;
       /// (time, front position) at the table's times until the front is
       /// within 5% of the far end. The front is the foremost point where the
@@ -32,10 +34,13 @@ namespace meshfrac
       /// Mean pressure at the closed end x = 0 over 0.5 .. 1 L / U_CJ (the
       /// Taylor-Zeldovich plateau; NaN if the run ends earlier).
       double plateau_pressure;
-      /// (final - initial) / initial of the total mass and energy.
+      /// (final - initial) / initial of the total mass.
       double       mass_change;
+      /// (final - initial) / initial of the total energy.
       double       energy_change;
+      /// Number of time steps.
       unsigned int n_steps;
+      /// Length of the finite volumes [m].
       double       cell_size;
       /// Wall time of the time loop [s].
       double wall_time;

@@ -85,8 +85,9 @@ namespace meshfrac
       static ProductConstants
       equilibrium_fit(double initial_pressure);
 
-      /// The range of initial pressures of equilibrium_fit() [Pa].
+      /// The lowest initial pressure of equilibrium_fit() [Pa].
       static constexpr double minimum_fit_pressure = 40e3;
+      /// The highest initial pressure of equilibrium_fit() [Pa].
       static constexpr double maximum_fit_pressure = 300e3;
 
       /**

@@ -22,6 +22,7 @@ namespace meshfrac
       /// The wall pressure (Loading/Model).
       enum class Model
       {
+        /// A uniform pressure, ramped up over ramp_time.
         constant_pressure,
         /// The closed-form Taylor-Zeldovich wave of the detonation.
         taylor_wave,
@@ -33,8 +34,12 @@ namespace meshfrac
       static const ChoiceNames<Model> &
       model_names();
 
+      /// The wall pressure model (Loading/Model).
       Model  model     = Model::taylor_wave;
+      /// The constant pressure [Pa] (Model = constant pressure).
       double pressure  = 0;
+      /// The constant pressure grows linearly from 0 to its value over this
+      /// time [s]; 0: suddenly applied.
       double ramp_time = 0;
       /// Pressure outside the tube, subtracted from the gas pressure of the
       /// Taylor wave and of the table [Pa].

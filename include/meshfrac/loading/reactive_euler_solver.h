@@ -16,9 +16,13 @@ namespace meshfrac
      */
     struct GasState
     {
+      /// Density rho [kg/m^3].
       double density;
+      /// Velocity u along the tube [m/s].
       double velocity;
+      /// Pressure p [Pa].
       double pressure;
+      /// Reactant mass fraction Y.
       double reactant_fraction;
     };
 
@@ -27,8 +31,11 @@ namespace meshfrac
     /// Slope limiter of the MUSCL reconstruction.
     enum class Limiter
     {
+      /// The minmod limiter.
       minmod,
+      /// Van Leer's limiter.
       van_leer,
+      /// The monotonized central limiter.
       monotonized_central
     };
 
@@ -71,11 +78,13 @@ namespace meshfrac
       double length = 0.914;
       /// Number of finite volumes.
       unsigned int n_cells = 1828;
-      /// dt = CFL max(|u| + c) / dx.
+      /// dt = CFL dx / max(|u| + c).
       double  cfl     = 0.5;
+      /// Slope limiter of the MUSCL reconstruction.
       Limiter limiter = Limiter::van_leer;
       /// Third-order SSP Runge-Kutta if true, else second-order (Heun).
       bool          third_order_time = true;
+      /// How the reactants become products.
       ReactionModel reaction         = ReactionModel::programmed_burn;
       /// Programmed burn: front speed D [m/s].
       double burn_speed = 0;
@@ -115,6 +124,8 @@ namespace meshfrac
     class ReactiveEulerSolver
     {
     public:
+      /// A solver for @p gas with @p settings (both copied); set the cells
+      /// with set_initial_state().
       ReactiveEulerSolver(const TwoGammaGas   &gas,
                           const EulerSettings &settings);
 

@@ -16,6 +16,7 @@ namespace meshfrac
     class TaylorWavePressure : public PressureHistory
     {
     public:
+      /// The wave of the CJ state @p cj, minus @p outside_pressure [Pa].
       TaylorWavePressure(const CJState &cj, double outside_pressure);
 
       double

@@ -23,6 +23,7 @@ namespace meshfrac
     class TaylorZeldovich
     {
     public:
+      /// The flow behind the detonation with the CJ state @p cj.
       explicit TaylorZeldovich(const CJState &cj);
 
       /// The pressure at distance @p x from the ignition end at time @p t.

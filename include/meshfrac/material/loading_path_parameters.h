@@ -24,6 +24,7 @@ namespace meshfrac
         simple_shear
       };
 
+      /// The kind of path (Loading path/Type).
       Type type = Type::uniaxial_stress;
       /// True strain rate d ln(lambda)/dt, or shear rate d gamma/dt [1/s].
       double strain_rate = 1e-3;

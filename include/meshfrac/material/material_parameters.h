@@ -20,8 +20,13 @@ namespace meshfrac
       /// The bulk model (Material/Model).
       enum class Model
       {
+        /// Isotropic hypoelasticity.
         elastic,
+        /// Rate-independent J2 plasticity with the flow stress g(epsbar, T) of
+        /// the Zhou model (its limit m -> infinity).
         rate_independent_j2,
+        /// The thermo-viscoplastic model of Zhou, Ravichandran and Rosakis
+        /// (1996).
         zhou_viscoplastic
       };
 
@@ -29,10 +34,15 @@ namespace meshfrac
       static const ChoiceNames<Model> &
       model_names();
 
+      /// The bulk model (Material/Model).
       Model  model          = Model::zhou_viscoplastic;
+      /// Young's modulus E0 at the reference temperature [Pa].
       double youngs_modulus = 69e9;
+      /// Poisson's ratio nu0 at the reference temperature.
       double poissons_ratio = 0.33;
+      /// Mass density in the reference configuration [kg/m^3].
       double density        = 2719;
+      /// Reference flow stress sigma0 [Pa].
       double yield_stress   = 275e6;
 
       /// eps0 of the hardening law g = sigma0 (1 + epsbar/eps0)^N ...
@@ -60,7 +70,7 @@ namespace meshfrac
       double thermal_expansion = 2.2e-5;
 
       /// @name Temperature coefficients of paper eq. 18 (dT = T - T0)
-      /// @{
+      /** @{ */
       /// E(T) = E0 - c1 dT - c2 dT^2: c1 [Pa/K].
       double youngs_modulus_linear_coefficient = 1.6e6;
       /// c2 [Pa/K^2].

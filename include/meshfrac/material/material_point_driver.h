@@ -18,12 +18,15 @@ namespace meshfrac
      */
     struct MaterialPointRecord
     {
+      /// Time [s].
       double time;
       /// True axial strain ln(lambda_1), or the shear gamma.
       double strain;
       /// Cauchy sigma_11, or sigma_12 (in the co-rotating frame) [Pa].
       double stress;
+      /// Equivalent plastic strain epsbar.
       double equivalent_plastic_strain;
+      /// Temperature [K].
       double temperature;
       /// Accumulated plastic work per unit reference volume [J/m^3].
       double plastic_work;

@@ -20,6 +20,8 @@ namespace meshfrac
     class CsvWriter
     {
     public:
+      /// Create @p filename on rank 0 of @p comm and write the header of
+      /// @p columns (throws std::runtime_error if it cannot be written).
       CsvWriter(const std::string              &filename,
                 const std::vector<std::string> &columns,
                 const MPI_Comm                 &comm);

@@ -15,8 +15,11 @@ namespace meshfrac
      */
     struct GaugePoint
     {
+      /// The gauge's name (its column in gauges.csv).
       std::string name;
+      /// Axial position [m], measured from the ignition end x = 0.
       double      axial_position;
+      /// Angle around the tube axis [degrees]; 0 is the notch.
       double      angle_degrees;
     };
 
@@ -26,6 +29,7 @@ namespace meshfrac
      */
     struct OutputParameters
     {
+      /// The strain gauges (Output/Gauge points).
       std::vector<GaugePoint> gauge_points;
 
       /// Declare subsection Output in @p prm.

@@ -24,34 +24,65 @@ namespace meshfrac
       std::string analysis;
       /// Set by the Mindlin shell ("Mindlin shell"); EFG runs leave it out.
       std::optional<std::string> method;
+      /// Number of MPI ranks.
       unsigned int               n_mpi_ranks = 1;
 
-      /// The discretisation.
+      /** @var n_particles
+       * The discretisation: number of particles (of vertices for the shell).
+       */
+      /** @var n_quadrature_points
+       * The discretisation: number of quadrature points. */
+      /** @var n_dofs
+       * The discretisation: number of degrees of freedom (the shell). */
+      /// The discretisation: number of cells.
       std::optional<std::int64_t> n_cells, n_particles, n_quadrature_points,
         n_dofs;
-      /// The sum of the quadrature weights and the closed-form volume of
-      /// the geometry [m^3].
+      /** @var exact_material_volume
+       * The closed-form volume of the geometry [m^3]. */
+      /// The sum of the quadrature weights [m^3].
       std::optional<double> material_volume, exact_material_volume;
 
-      /// The time loop (static runs: one step).
+      /// Number of time steps (static runs: one step).
       std::int64_t          steps = 0;
+      /// The simulated time at the end of the time loop [s].
       std::optional<double> end_time;
 
       /// The energies at the end of an explicit run [J] and the relative
       /// error of their balance.
       struct Energies
       {
+        /** @var internal
+         * Work of the internal forces [J]. */
+        /** @var plastic
+         * Plastic work [J]. */
+        /** @var external
+         * External work, including the initial kinetic energy [J]. */
+        /** @var relative_error
+         * The relative error of the balance,
+         * EnergyBalance::relative_error(). */
+        /// Kinetic energy [J].
         double kinetic = 0, internal = 0, plastic = 0, external = 0,
                relative_error = 0;
       };
+      /// The energies (explicit runs).
       std::optional<Energies> energies;
 
-      /// Fracture: intact bonds at the start, broken bonds (eroded
-      /// elements for the shell) and fragments at the end.
+      /** @var broken_bonds
+       * Fracture: broken bonds (eroded elements for the shell) at the end.
+       */
+      /** @var fragments
+       * Fracture: number of fragments at the end. */
+      /// Fracture: intact bonds at the start.
       std::optional<std::int64_t> n_bonds, broken_bonds, fragments;
 
-      /// Timings [s]: of the time loop (or solve), its particle-steps per
-      /// second, its solution output, and of the whole run.
+      /** @var particle_steps_per_second
+       * Particles times steps over the wall time of the time loop (or
+       * solve). */
+      /** @var time_output_s
+       * Wall time of the solution output in the time loop [s]. */
+      /** @var total_wall_time_s
+       * Wall time of the whole run [s]. */
+      /// Wall time of the time loop (or solve) [s].
       std::optional<double> wall_time_s, particle_steps_per_second,
         time_output_s, total_wall_time_s;
 

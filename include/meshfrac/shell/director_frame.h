@@ -16,8 +16,11 @@ namespace meshfrac
      */
     struct DirectorFrame
     {
+      /// The director V, the unit fibre through the thickness.
       dealii::Tensor<1, 3> director;
+      /// The unit axis v1 of the rotation alpha, normal to V.
       dealii::Tensor<1, 3> v1;
+      /// The unit axis v2 = V x v1 of the rotation beta.
       dealii::Tensor<1, 3> v2;
     };
 

@@ -60,6 +60,7 @@ namespace meshfrac
     /// A mid-surface integration point of a shell element.
     struct SurfacePoint
     {
+      /// The point on the mid-surface [m].
       dealii::Point<3> position;
       /// Unit normal, oriented along the directors.
       dealii::Tensor<1, 3> normal;

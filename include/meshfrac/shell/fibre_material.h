@@ -19,6 +19,7 @@ namespace meshfrac
      */
     struct FibrePointState
     {
+      /// The state of the bulk material model.
       Material::MaterialPointState material;
       /// The stretch U of the last update in the local frame: the
       /// in-plane block and the thickness stretch U_33 of plane stress.

@@ -33,14 +33,20 @@ namespace meshfrac
     class ShellElement
     {
     public:
+      /// Number of nodes.
       static constexpr unsigned int n_nodes       = 4;
+      /// Degrees of freedom per node: three translations, two rotations.
       static constexpr unsigned int dofs_per_node = 5;
+      /// Number of degrees of freedom of the element.
       static constexpr unsigned int n_dofs        = n_nodes * dofs_per_node;
 
       /// One entry per element degree of freedom.
       template <typename T>
       using PerDof = std::array<T, n_dofs>;
 
+      /// The element with the nodal positions X_a @p positions [m], the
+      /// frames @p frames of the directors V_a and the thicknesses h_a
+      /// @p thicknesses [m].
       ShellElement(const std::array<dealii::Point<3>, n_nodes> &positions,
                    const std::array<DirectorFrame, n_nodes>    &frames,
                    const std::array<double, n_nodes>           &thicknesses);

@@ -61,11 +61,14 @@ namespace meshfrac
     class ShellExplicitSystem : public TimeIntegration::ExplicitSystem
     {
     public:
+      /// The active cells of the mid-surface mesh.
       using CellIterator = Shell::ShellModel::CellIterator;
       /// Pressure [Pa] per unit mid-surface area at a point and time.
       using PressureFunction =
         std::function<double(const dealii::Point<3> &, double)>;
+      /// A condition on a vertex position.
       using Predicate = std::function<bool(const dealii::Point<3> &)>;
+      /// A velocity [m/s] of a vertex position.
       using VelocityFunction =
         std::function<dealii::Tensor<1, 3>(const dealii::Point<3> &)>;
 
@@ -181,12 +184,15 @@ namespace meshfrac
       unsigned long long
       n_eroded_cells() const;
 
+      /// The shell's mid-surface mesh, directors and section.
       const Shell::ShellModel &
       model() const
       {
         return shell_model;
       }
 
+      /// The degrees of freedom of the nodal unknowns (u_x, u_y, u_z, alpha,
+      /// beta).
       const dealii::DoFHandler<2, 3> &
       get_dof_handler() const
       {

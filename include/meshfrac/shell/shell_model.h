@@ -29,8 +29,10 @@ namespace meshfrac
     class ShellModel
     {
     public:
+      /// The director (need not be unit length) at a vertex position.
       using DirectorFunction =
         std::function<dealii::Tensor<1, 3>(const dealii::Point<3> &)>;
+      /// The active cells of the mid-surface mesh.
       using CellIterator =
         typename dealii::Triangulation<2, 3>::active_cell_iterator;
 
@@ -50,12 +52,14 @@ namespace meshfrac
       ShellElement
       element(const CellIterator &cell) const;
 
+      /// The section of the shell.
       const ShellSection &
       section() const
       {
         return shell_section;
       }
 
+      /// The mid-surface mesh.
       const dealii::Triangulation<2, 3> &
       get_triangulation() const
       {

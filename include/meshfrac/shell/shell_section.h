@@ -19,7 +19,9 @@ namespace meshfrac
      */
     struct ShellSection
     {
+      /// Young's modulus [Pa].
       double youngs_modulus = 69e9;
+      /// Poisson's ratio.
       double poissons_ratio = 0.33;
       /// Thickness of the cells of each material id.
       std::map<dealii::types::material_id, double> thicknesses;

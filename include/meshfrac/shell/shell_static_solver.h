@@ -24,8 +24,11 @@ namespace meshfrac
     /// What a static shell solve did.
     struct ShellStaticReport
     {
+      /// Number of degrees of freedom.
       unsigned long long n_dofs             = 0;
+      /// Number of active cells of the mid-surface mesh.
       unsigned long long n_cells            = 0;
+      /// Number of constrained degrees of freedom.
       unsigned long long n_constrained_dofs = 0;
       /// Stiffness integration points (in-plane x through the thickness).
       unsigned long long n_quadrature_points = 0;
@@ -63,9 +66,12 @@ namespace meshfrac
     class ShellStaticSolver
     {
     public:
+      /// A condition on a vertex position.
       using Predicate = std::function<bool(const dealii::Point<3> &)>;
+      /// A direction as a function of the vertex position.
       using DirectionFunction =
         std::function<dealii::Tensor<1, 3>(const dealii::Point<3> &)>;
+      /// The active cells of the mid-surface mesh.
       using CellIterator = Shell::ShellModel::CellIterator;
 
       /// @p triangulation must outlive the solver.
@@ -147,6 +153,8 @@ namespace meshfrac
                      double             time,
                      double             temperature) const;
 
+      /// The degrees of freedom of the nodal unknowns (u_x, u_y, u_z, alpha,
+      /// beta).
       const dealii::DoFHandler<2, 3> &
       get_dof_handler() const
       {

@@ -21,10 +21,15 @@ namespace meshfrac
      */
     struct CellFields
     {
+      /// Largest von Mises stress of the cell [Pa].
       dealii::Vector<double> effective_stress;
+      /// Largest max principal Cauchy stress of the cell [Pa].
       dealii::Vector<double> max_principal_stress;
+      /// Largest equivalent plastic strain of the cell.
       dealii::Vector<double> equivalent_plastic_strain;
+      /// Largest temperature of the cell [K].
       dealii::Vector<double> temperature;
+      /// Damage of the cell (explicit solver: 1 if eroded, else 0).
       dealii::Vector<double> damage;
     };
 
@@ -54,6 +59,7 @@ namespace meshfrac
     class SolutionSeries
     {
     public:
+      /// A series in @p directory, written by the ranks of @p comm.
       SolutionSeries(const std::string &directory, const MPI_Comm comm);
 
       /**

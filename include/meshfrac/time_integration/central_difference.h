@@ -31,7 +31,9 @@ namespace meshfrac
       /// What the integrator needs to know.
       struct Settings
       {
+        /// The end of the simulated time [s].
         double end_time       = 0;
+        /// dt = this factor x ExplicitSystem::stable_time_step().
         double courant_factor = 0.5;
         /// Stop when EnergyBalance::relative_error() exceeds this.
         double energy_error_limit = 0.05;
@@ -42,14 +44,22 @@ namespace meshfrac
       /// The state after a step, for observers (output, progress).
       struct StepInfo
       {
+        /// Number of the step (0: the initial state).
         unsigned int             step;
+        /// The time after the step [s].
         double                   time;
+        /// The size of the step (0 for step 0) [s].
         double                   time_step;
+        /// The energies after the step.
         const EnergyBalance     &energy;
+        /// The displacement after the step.
         const DistributedVector &displacement;
+        /// The velocity after the step.
         const DistributedVector &velocity;
       };
 
+      /// The integrator of @p system (which must outlive it) with
+      /// @p settings.
       CentralDifference(ExplicitSystem &system, const Settings &settings);
 
       /**

@@ -15,9 +15,14 @@ namespace meshfrac
      */
     struct EnergyBalance
     {
+      /// Kinetic energy [J].
       double kinetic  = 0;
+      /// Work of the internal forces [J].
       double internal = 0;
+      /// Plastic work: the part of the internal energy dissipated by plastic
+      /// flow [J].
       double plastic  = 0;
+      /// External work, including the initial kinetic energy [J].
       double external = 0;
       /// The largest of |kinetic|, |internal|, |external| so far.
       double peak = 0;

@@ -19,8 +19,9 @@ namespace meshfrac
     /// The solver's part of a statistics.csv row.
     struct SolverColumns
     {
-      /// The contract's fracture columns: broken bonds (or eroded
-      /// elements) and fragments.
+      /** @var fragments
+       * The contract's fracture column: the number of fragments. */
+      /// The contract's fracture column: broken bonds (or eroded elements).
       double broken_bonds = 0, fragments = 1;
       /// The values of ExplicitLoopHooks::column_names, in their order.
       std::vector<double> values;
@@ -31,6 +32,7 @@ namespace meshfrac
     {
       /// The end of the simulated time [s].
       double                     end_time = 0;
+      /// The time step and the output intervals.
       ExplicitDynamicsParameters dynamics;
     };
 
@@ -56,8 +58,11 @@ namespace meshfrac
     /// The state at the end of run_explicit_loop().
     struct ExplicitLoopResult
     {
+      /// Number of time steps taken.
       unsigned int  steps    = 0;
+      /// The simulated time reached [s].
       double        end_time = 0;
+      /// The energies at the end.
       EnergyBalance energy;
       /// Wall time of the time loop [s].
       double wall_time = 0;
