@@ -298,6 +298,36 @@ namespace meshfrac_test
 
 
   /**
+   * The plate of @p setup (unrotated, no edge crack, nucleation off: a
+   * critical stress of 1e3 sigma0) with a centre through crack of length
+   * 2 @p a at the angle @p beta to the load axis y, cut and grown by the
+   * crack-tip model of @p fracture, started with the ramp's velocity field
+   * (Plate::start_with_ramp_velocity()). Collective.
+   */
+  inline std::unique_ptr<Plate>
+  centre_cracked_plate(const PlateSetup                             &setup,
+                       const double                                  a,
+                       const double                                  beta,
+                       const meshfrac::Fracture::FractureParameters &fracture)
+  {
+    const Point<3>     centre(0.5 * setup.width,
+                          0.5 * setup.height,
+                          0.5 * setup.thickness);
+    const Tensor<1, 3> along({std::sin(beta), std::cos(beta), 0.});
+    meshfrac::Fracture::CrackTipSetup::InitialCrack crack;
+    crack.points    = {centre - a * along, centre + a * along};
+    crack.both_ends = true;
+    crack.cut       = true;
+    auto plate      = std::make_unique<Plate>(
+      setup, Tensor<1, 3>({0., 0., 1.}), 0., false, 1e3, fracture,
+      std::vector<meshfrac::Fracture::CrackTipSetup::InitialCrack>{crack});
+    plate->start_with_ramp_velocity();
+    return plate;
+  }
+
+
+
+  /**
    * Run the plate of @p setup rotated by @p angle about @p axis (through
    * the origin), with its pre-existing crack. Collective.
    */

@@ -3,8 +3,9 @@
 // fracture_test_tools.h (20 mm wide, 40.5 mm high, 1 mm thick, particle
 // spacing 0.5 mm, elastic Al) with a centre through crack of length 2a = 8 mm
 // inclined at beta = 45 degrees to the load axis y, cut by the crack-tip
-// model, pulled by a remote traction ramped so slowly that the tips start
-// after about 60 us (fracture_tip_onset). Nucleation is off, no branching.
+// model, pulled by a remote traction ramped so that the tips start at about
+// 30 us, from the ramp's velocity field (as in fracture_tip_onset).
+// Nucleation is off, no branching.
 //
 // An inclined crack under remote tension sigma has K_I = sigma sqrt(pi a)
 // sin^2(beta) and K_II = sigma sqrt(pi a) sin(beta) cos(beta), K_II / K_I =
@@ -58,25 +59,11 @@ main(int argc, char **argv)
   setup.ramp_time = 30e-6 * setup.traction * K_per_stress / K_c;
   setup.end_time  = 40e-6;
 
-  const dealii::Point<3>     centre(0.5 * setup.width,
-                                0.5 * setup.height,
-                                0.5 * setup.thickness);
-  const dealii::Tensor<1, 3> along({std::sin(beta), std::cos(beta), 0.});
-  CrackTipSetup::InitialCrack crack;
-  crack.points    = {centre - a * along, centre + a * along};
-  crack.both_ends = true;
-  crack.cut       = true;
-  meshfrac_test::Plate plate(setup,
-                             dealii::Tensor<1, 3>({0., 0., 1.}),
-                             0.,
-                             false,
-                             1e3,
-                             tip_model,
-                             {crack});
-  plate.start_with_ramp_velocity();
-  plate.run();
+  const auto plate =
+    meshfrac_test::centre_cracked_plate(setup, a, beta, tip_model);
+  plate->run();
 
-  const ThroughCracks &cracks = plate.fracture->crack_tips()->cracks();
+  const ThroughCracks &cracks = plate->fracture->crack_tips()->cracks();
   log << std::fixed << std::setprecision(2) << "expected kink "
       << expected / degree << " deg\n";
   for (unsigned int t = 0; t < cracks.tips().size(); ++t)

@@ -3,10 +3,12 @@
 // centre-cracked plate (the plate of fracture_test_tools.h, 20 mm wide,
 // 40.5 mm high, 1 mm thick, particle spacing 0.5 mm, elastic Al) with a
 // through crack of length 2a on its symmetry line, cut by the crack-tip
-// model, pulled by a remote traction ramped so slowly that the crack starts
-// after about 60 us, four periods of the plate's extension mode (2H / c =
-// 16 us; the dynamic overshoot of a ramp is about its rise over one period
-// over 2 pi, 4%). Propagation = crack tip opening angle with the defaults
+// model, pulled by a remote traction ramped so that the tips should start
+// at 30 us, and started with the velocity field of the uncracked plate under
+// that ramp (Plate::start_with_ramp_velocity()), so that the load starts no
+// stress wave: quasi-static but for the waves the crack sends out (without
+// it the plate's extension mode, 2H / c = 16 us, moved the onsets by up to
+// 20%). Propagation = crack tip opening angle with the defaults
 // (psi_c = 5.5 deg read over D = 1 mm) and no branching (see
 // fracture_tip_branching); nucleation is switched off (Critical stress factor
 // 1e3), so only the tips can grow. The symmetric plate has no bending mode.
@@ -21,9 +23,8 @@
 //
 // - for a = 4 and 6 mm the remote traction at the first advance is within
 //   15% of sigma_c (the near-tip opening deviates from sqrt(r) by about 3%
-//   at r <= D = a / 4 (the Griffith profile sqrt(2 a r - r^2)), the dynamic
-//   overshoot is about 4%, and the opening is read within two particle
-//   spacings of the tip);
+//   at r <= D = a / 4 (the Griffith profile sqrt(2 a r - r^2)), and the
+//   opening is read within two particle spacings of the tip);
 // - the ratio of the two onset tractions is within 10% of the closed-form
 //   ratio (the toughness cancels): sqrt(6 / 4) sqrt(sec(0.3 pi) /
 //   sec(0.2 pi)) = 1.436;
@@ -61,34 +62,22 @@ main(int argc, char **argv)
       meshfrac_test::PlateSetup setup;
       setup.height  = 0.0405;
       setup.cells_y = 81;
-      const double W = setup.width, y = 0.5 * setup.height,
-                   z = 0.5 * setup.thickness;
+      const double W = setup.width;
       const double sigma_c =
         K_c / (std::sqrt(M_PI * a) * std::sqrt(1 / std::cos(M_PI * a / W)));
       // sigma_c at 30 us, run to 1.25 sigma_c.
       setup.traction  = 1e9;
       setup.ramp_time = 30e-6 * setup.traction / sigma_c;
       setup.end_time  = 1.25 * 30e-6;
-      CrackTipSetup::InitialCrack crack;
-      crack.points = {dealii::Point<3>(0.5 * W - a, y, z),
-                      dealii::Point<3>(0.5 * W + a, y, z)};
-      crack.both_ends = true;
-      crack.cut       = true;
-      meshfrac_test::Plate plate(setup,
-                                 dealii::Tensor<1, 3>({0., 0., 1.}),
-                                 0.,
-                                 false,
-                                 1e3,
-                                 tip_model,
-                                 {crack});
-      plate.start_with_ramp_velocity();
+      const auto plate =
+        meshfrac_test::centre_cracked_plate(setup, a, 0.5 * M_PI, tip_model);
       double onset = 0;
-      plate.run([&](const double time) {
-        for (const auto &tip : plate.fracture->crack_tips()->cracks().tips())
+      plate->run([&](const double time) {
+        for (const auto &tip : plate->fracture->crack_tips()->cracks().tips())
           if (onset == 0 && tip.grown > 0)
             onset = setup.traction * time / setup.ramp_time;
       });
-      const CrackTipPropagation &tips = *plate.fracture->crack_tips();
+      const CrackTipPropagation &tips = *plate->fracture->crack_tips();
       double                     tilt = 0;
       for (const auto &segment : tips.cracks().segments())
         {
