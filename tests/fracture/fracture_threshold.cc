@@ -54,7 +54,8 @@ main(int argc, char **argv)
 
   // The broken bonds (or eroded elements) at the end of the run of the
   // section at @p pressure with @p material, @p fracture the parameter
-  // text of subsection Fracture, with Solver/Method = @p method.
+  // text of subsection Fracture, with Solver/Method = @p method; the
+  // paper's propagation (the criterion alone: this is its threshold).
   const auto broken_bonds = [&](const double       pressure,
                                 const std::string &material,
                                 const std::string &fracture,
@@ -62,7 +63,8 @@ main(int argc, char **argv)
     meshfrac_test::run_meshfrac(
       meshfrac_test::tube_section_input(
         pressure, material, 4.5 * period, "fixed ends", 4 * period) +
-      "subsection Fracture\n" + fracture + "end\n" +
+      "subsection Fracture\n  set Propagation = stress\n" + fracture +
+      "end\n" +
       "subsection Solver\n  set Method = " + method + "\nend\n");
     const auto statistics = meshfrac_test::read_csv("result/statistics.csv");
     return statistics[7].back();
