@@ -120,11 +120,15 @@ namespace meshfrac
                           readings.back().points.begin(),
                           readings.back().points.end());
           }
+      // The tips are the same on every rank: without an active one, no
+      // collective read (this runs every step).
+      last_largest_ratio = 0;
+      if (active.empty())
+        return {};
       const std::vector<std::optional<Tensor<1, 3>>> u =
         body.displacements_at(points);
 
       std::vector<ThroughCracks::Segment> segments;
-      last_largest_ratio = 0;
       const double time_per_segment =
         through_cracks.segment_length() / speed_limit;
       unsigned int first = 0;
