@@ -97,20 +97,6 @@ namespace meshfrac
 
 
 
-      /// The Rayleigh wave speed of @p material in a thin wall (plane
-      /// stress) at its reference moduli [m/s].
-      double
-      plane_stress_rayleigh_speed(const Material::MaterialParameters &material)
-      {
-        const double E = material.youngs_modulus, nu = material.poissons_ratio,
-                     rho = material.density;
-        return Fracture::rayleigh_wave_speed(
-          std::sqrt(E / (rho * (1 - nu * nu))),
-          std::sqrt(E / (2 * (1 + nu) * rho)));
-      }
-
-
-
       /**
        * The crack-tip model's start in the tube of @p parameters: the wall's
        * mid-surface and, with Notch as crack, the notch as a through crack
@@ -132,7 +118,9 @@ namespace meshfrac
                                    Point<3>(geometry.notch_end(), r, 0)},
                                   true,
                                   true});
-        setup.rayleigh_speed = plane_stress_rayleigh_speed(parameters.material);
+        const auto &material = parameters.material;
+        setup.rayleigh_speed      = Fracture::plane_stress_rayleigh_speed(
+          material.youngs_modulus, material.poissons_ratio, material.density);
         return setup;
       }
 

@@ -113,5 +113,14 @@ namespace meshfrac
         }
       return 0.5 * (low + high) * c_s;
     }
+
+
+
+    double
+    plane_stress_rayleigh_speed(const double E, const double nu, const double rho)
+    {
+      return rayleigh_wave_speed(std::sqrt(E / (rho * (1 - nu * nu))),
+                                 std::sqrt(E / (2 * (1 + nu) * rho)));
+    }
   } // namespace Fracture
 } // namespace meshfrac

@@ -175,10 +175,8 @@ namespace meshfrac_test
             x = rotate(x);
           tips.cracks.push_back(crack);
         }
-      const double E = material.youngs_modulus, nu = material.poissons_ratio;
-      tips.rayleigh_speed = meshfrac::Fracture::rayleigh_wave_speed(
-        std::sqrt(E / (material.density * (1 - nu * nu))),
-        std::sqrt(E / (2 * (1 + nu) * material.density)));
+      tips.rayleigh_speed = meshfrac::Fracture::plane_stress_rayleigh_speed(
+        material.youngs_modulus, material.poissons_ratio, material.density);
       tips.reading_depth = 0.5;
       fracture           = std::make_unique<meshfrac::Fracture::FractureModel>(
         fracture_entries,

@@ -105,6 +105,13 @@ namespace meshfrac
      */
     double
     rayleigh_wave_speed(double c_d, double c_s);
+
+    /// The Rayleigh wave speed of a thin wall (plane stress) of Young's
+    /// modulus @p E [Pa], Poisson's ratio @p nu and density @p rho
+    /// [kg/m^3]: rayleigh_wave_speed() of c_d = sqrt(E / (rho (1 - nu^2)))
+    /// and c_s = sqrt(E / (2 (1 + nu) rho)) [m/s].
+    double
+    plane_stress_rayleigh_speed(double E, double nu, double rho);
   } // namespace Fracture
 } // namespace meshfrac
 
