@@ -365,6 +365,32 @@ namespace meshfrac
 
 
 
+    TimeIntegration::StateEnergy
+    EFGExplicitSystem::state_energy() const
+    {
+      // Local sums, one reduction; then the particle forces' own.
+      double local[2] = {0, deactivated_energy};
+      for (unsigned int q = 0; q < cells.n_points(); ++q)
+        if (active[q])
+          local[0] += material->stored_energy_density(states[q]) * cells.JxW[q];
+      if (stabilisation && u_ghosted.size() > 0)
+        local[0] += stabilisation->energy(u_ghosted);
+      double global[2];
+      Utilities::MPI::sum(ArrayView<const double>(local, 2),
+                          tria.get_communicator(),
+                          ArrayView<double>(global, 2));
+      TimeIntegration::StateEnergy energy{global[0], global[1]};
+      for (const auto &particle_force_energy : particle_force_energies)
+        {
+          const Fracture::ParticleForceEnergy e = particle_force_energy();
+          energy.stored += e.stored;
+          energy.separation += e.dissipated;
+        }
+      return energy;
+    }
+
+
+
     void
     EFGExplicitSystem::initial_velocity(DistributedVector &velocity) const
     {
@@ -524,9 +550,11 @@ namespace meshfrac
 
     void
     EFGExplicitSystem::add_particle_forces(
-      std::function<void(std::vector<Tensor<1, 3>> &)> forces)
+      std::function<void(std::vector<Tensor<1, 3>> &)> forces,
+      std::function<Fracture::ParticleForceEnergy()>   energy)
     {
       particle_forces.push_back(std::move(forces));
+      particle_force_energies.push_back(std::move(energy));
     }
 
 
@@ -537,6 +565,9 @@ namespace meshfrac
       Assert(!stabilisation,
              ExcMessage("Points of the stabilised nodal integration cannot "
                         "be deactivated (fracture needs cell Gauss points)"));
+      if (active[q])
+        deactivated_energy +=
+          material->stored_energy_density(states[q]) * cells.JxW[q];
       active[q]                  = false;
       states[q].kirchhoff_stress = 0;
       P[q]                       = 0;

@@ -170,6 +170,40 @@ namespace meshfrac
 
 
 
+    double
+    NodalStabilisation::energy(const DistributedVector &u) const
+    {
+      // c / 2 = alpha M V / m per point, z_J directly from the fit of the
+      // point's F and u_h (not from the sums that gather() keeps).
+      double total = 0;
+      for (unsigned int q = 0; q < cells.n_points(); ++q)
+        {
+          Tensor<2, 3> G;
+          Tensor<1, 3> u_h;
+          for (unsigned int e = cells.entry_start[q];
+               e < cells.entry_start[q + 1];
+               ++e)
+            {
+              const Tensor<1, 3> uJ =
+                ParticleCoefficients::coefficient_at(u, entry_dof[e]);
+              G += outer_product(uJ, cells.gradients[e]);
+              u_h += cells.values[e] * uJ;
+            }
+          double sum = 0;
+          for (unsigned int e = cells.entry_start[q];
+               e < cells.entry_start[q] + fit[q].n_fit;
+               ++e)
+            sum +=
+              (ParticleCoefficients::coefficient_at(u, entry_dof[e]) - u_h -
+               G * (particles.position(entry_particle[e]) - cells.points[q]))
+                .norm_square();
+          total += 0.5 * fit[q].coefficient * sum;
+        }
+      return total;
+    }
+
+
+
     void
     NodalStabilisation::add_diagonal_force(
       const DistributedVector &u,

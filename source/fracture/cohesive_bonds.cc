@@ -56,8 +56,7 @@ namespace meshfrac
             }
           if (opening <= 0)
             continue;
-          const double traction = sigma_c * (1 - bond.max_opening / delta_c) *
-                                  std::min(opening / bond.max_opening, 1.);
+          const double traction = this->traction(opening, bond.max_opening);
           // The force on the owned end pulls it towards the partner; as an
           // internal force (M a = f_ext - f_int) it enters with a minus.
           force[bond.owned] -= (bond.area * traction / length) * d;
@@ -85,6 +84,39 @@ namespace meshfrac
         if (bond.counted)
           local += 0.5 * bond.area * bond.cosine * sigma_c * bond.max_opening;
       return Utilities::MPI::sum(local, comm);
+    }
+
+
+
+    double
+    CohesiveBonds::stored_energy(const Positions &positions,
+                                 const MPI_Comm   comm) const
+    {
+      double local = 0;
+      for (const Bond &bond : bonds)
+        if (bond.counted)
+          {
+            const double opening =
+              (positions(bond.partner).distance(positions(bond.owned)) -
+               bond.length) /
+              bond.cosine;
+            if (opening > 0 && bond.max_opening < delta_c)
+              local += 0.5 * bond.area * bond.cosine *
+                       traction(std::min(opening, bond.max_opening),
+                                bond.max_opening) *
+                       std::min(opening, bond.max_opening);
+          }
+      return Utilities::MPI::sum(local, comm);
+    }
+
+
+
+    double
+    CohesiveBonds::traction(const double opening,
+                            const double max_opening) const
+    {
+      return sigma_c * (1 - max_opening / delta_c) *
+             std::min(opening / max_opening, 1.);
     }
 
 

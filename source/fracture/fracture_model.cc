@@ -161,11 +161,20 @@ namespace meshfrac
       if (parameters.fracture_energy > 0)
         {
           cohesion.emplace(sigma_c, parameters.fracture_energy);
-          body.add_particle_forces([this](std::vector<Tensor<1, 3>> &force) {
-            cohesion->add_forces(
-              [this](const unsigned int i) { return particle_position(i); },
-              force);
-          });
+          const auto positions = [this](const unsigned int i) {
+            return particle_position(i);
+          };
+          body.add_particle_forces(
+            [this, positions](std::vector<Tensor<1, 3>> &force) {
+              cohesion->add_forces(positions, force);
+            },
+            [this, positions]() {
+              const MPI_Comm comm =
+                this->body.particles().get_communicator();
+              return ParticleForceEnergy{
+                cohesion->stored_energy(positions, comm),
+                cohesion->dissipated_energy(comm)};
+            });
         }
       if (crack_tips && parameters.propagation ==
                           FractureParameters::Propagation::crack_tip_opening_angle)

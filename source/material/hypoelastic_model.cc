@@ -116,6 +116,21 @@ namespace meshfrac
 
 
     template <typename Flow>
+    double
+    HypoelasticModel<Flow>::stored_energy_density(
+      const MaterialPointState &state) const
+    {
+      const dealii::SymmetricTensor<2, 3> &tau = state.kirchhoff_stress;
+      const dealii::SymmetricTensor<2, 3>  s    = dealii::deviator(tau);
+      const double                         mean = dealii::trace(tau) / 3;
+      return s * s /
+               (4 * elasticity.shear_modulus(state.temperature)) +
+             mean * mean / (2 * elasticity.bulk_modulus(state.temperature));
+    }
+
+
+
+    template <typename Flow>
     MaterialPointState
     HypoelasticModel<Flow>::initial_state() const
     {

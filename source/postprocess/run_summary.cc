@@ -30,6 +30,9 @@ namespace meshfrac
           json.set("plastic_work", energies->plastic);
           json.set("external_work", energies->external);
           json.set("energy_error", energies->relative_error);
+          json.set("stored_energy", energies->stored);
+          json.set("separation_energy", energies->separation);
+          json.set("energy_account_error", energies->relative_account_error);
         }
       set("n_bonds", n_bonds);
       set("broken_bonds", broken_bonds);

@@ -55,6 +55,20 @@ namespace meshfrac
 
 
 
+    double
+    FibreMaterial::stored_energy_density(const FibrePointState &state) const
+    {
+      const double shear_stiffness =
+        shear_correction *
+        elasticity.shear_modulus(state.material.temperature);
+      return model->stored_energy_density(state.material) +
+             (state.transverse_shear[0] * state.transverse_shear[0] +
+              state.transverse_shear[1] * state.transverse_shear[1]) /
+               (2 * shear_stiffness);
+    }
+
+
+
     SymmetricTensor<2, 3>
     FibreMaterial::update(const double                 time_step,
                           const SymmetricTensor<2, 3> &strain,

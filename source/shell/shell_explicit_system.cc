@@ -458,10 +458,38 @@ namespace meshfrac
                 eigenvalues(sigma)[0] >= critical_stress)
               {
                 data.eroded = true;
+                eroded_energy += stored_energy(data);
                 ++n_eroded;
                 break;
               }
       return n_eroded;
+    }
+
+
+
+    double
+    ShellExplicitSystem::stored_energy(const CellData &data) const
+    {
+      double energy = 0;
+      for (const PointData &point : data.points)
+        energy += material.stored_energy_density(point.state) * point.weight;
+      return energy;
+    }
+
+
+
+    TimeIntegration::StateEnergy
+    ShellExplicitSystem::state_energy() const
+    {
+      double local[2] = {0, eroded_energy};
+      for (const CellData &data : cells)
+        if (!data.eroded)
+          local[0] += stored_energy(data);
+      double global[2];
+      Utilities::MPI::sum(ArrayView<const double>(local, 2),
+                          triangulation.get_communicator(),
+                          ArrayView<double>(global, 2));
+      return {global[0], global[1]};
     }
 
 

@@ -28,5 +28,16 @@ namespace meshfrac
     {
       return peak > 0 ? (internal - plastic) / peak : 0.;
     }
+
+
+
+    double
+    EnergyBalance::relative_account_error() const
+    {
+      return peak > 0 ? std::abs(kinetic + state.stored + plastic +
+                                 state.separation - external) /
+                          peak :
+                        0.;
+    }
   } // namespace TimeIntegration
 } // namespace meshfrac

@@ -31,7 +31,10 @@ namespace meshfrac
                                           "external_work",
                                           "broken_bonds",
                                           "fragments",
-                                          "energy_error"};
+                                          "energy_error",
+                                          "stored_energy",
+                                          "separation_energy",
+                                          "energy_account_error"};
       columns.insert(columns.end(),
                      hooks.column_names.begin(),
                      hooks.column_names.end());
@@ -61,6 +64,8 @@ namespace meshfrac
       double                   last_output_time = -1, last_row_time = -1;
       const DistributedVector *velocity  = nullptr;
       const EnergyBalance     *energy    = nullptr;
+      // The integrator's energies with the state's at the last row.
+      EnergyBalance            balance;
       unsigned int             last_step = 0;
       double                   last_time = 0, last_dt = 0;
 
@@ -69,16 +74,21 @@ namespace meshfrac
           const SolverColumns solver =
             hooks.solver_columns ? hooks.solver_columns() : SolverColumns();
           AssertDimension(solver.values.size(), hooks.column_names.size());
+          balance       = *energy;
+          balance.state = system.state_energy();
           std::vector<double> row = {time,
                                      double(step),
                                      dt,
-                                     energy->kinetic,
-                                     energy->internal,
-                                     energy->plastic,
-                                     energy->external,
+                                     balance.kinetic,
+                                     balance.internal,
+                                     balance.plastic,
+                                     balance.external,
                                      solver.broken_bonds,
                                      solver.fragments,
-                                     energy->relative_error()};
+                                     balance.relative_error(),
+                                     balance.state.stored,
+                                     balance.state.separation,
+                                     balance.relative_account_error()};
           row.insert(row.end(), solver.values.begin(), solver.values.end());
           statistics.add_row(row);
           std::vector<double> gauge_row = {time};
@@ -145,7 +155,7 @@ namespace meshfrac
       loop_timer.stop();
       return {integrator.n_steps(),
               last_time,
-              *energy,
+              balance,
               loop_timer.wall_time(),
               Utilities::MPI::max(output_time, comm)};
     }
@@ -167,7 +177,10 @@ namespace meshfrac
                           result.energy.internal,
                           result.energy.plastic,
                           result.energy.external,
-                          result.energy.relative_error()};
+                          result.energy.relative_error(),
+                          result.energy.state.stored,
+                          result.energy.state.separation,
+                          result.energy.relative_account_error()};
       summary.wall_time_s = wall;
       summary.particle_steps_per_second =
         wall > 0 ? n_particles * result.steps / wall : 0.;

@@ -90,7 +90,7 @@ main(int argc, char **argv)
   const std::vector<double> &time = statistics[0], &internal = statistics[4],
                             &fragments    = statistics[8],
                             &energy_error = statistics[9],
-                            &facets       = statistics[10];
+                            &facets       = statistics[13];
 
   std::ifstream     summary_file("result/summary.json");
   std::stringstream summary;

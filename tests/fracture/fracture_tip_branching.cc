@@ -85,7 +85,8 @@ namespace
     }
     void
     add_particle_forces(
-      std::function<void(std::vector<Tensor<1, 3>> &)>) override
+      std::function<void(std::vector<Tensor<1, 3>> &)>,
+      std::function<meshfrac::Fracture::ParticleForceEnergy()>) override
     {}
     double
     material_volume() const override

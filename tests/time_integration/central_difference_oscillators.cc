@@ -93,6 +93,16 @@ namespace
           f_ext[i] = force_of(i);
         }
       plastic_work = 0;
+      displacement = u;
+    }
+    /// The springs' energy k u^2 / 2 at the last compute_forces().
+    meshfrac::TimeIntegration::StateEnergy
+    state_energy() const override
+    {
+      double local = 0;
+      for (const auto i : owned)
+        local += 0.5 * stiffness_of(i) * displacement[i] * displacement[i];
+      return {Utilities::MPI::sum(local, MPI_COMM_WORLD), 0.};
     }
     void
     apply_constraints(DistributedVector &) const override
@@ -109,7 +119,7 @@ namespace
 
     const unsigned int n;
     IndexSet           owned;
-    DistributedVector  mass;
+    DistributedVector  mass, displacement;
   };
 } // namespace
 

@@ -118,6 +118,17 @@ namespace meshfrac
       double
       stable_time_step() const override;
 
+      /**
+       * The independent energy account: stored, the elastic energy of the
+       * active points (MaterialModel::stored_energy_density() times the
+       * point weight), the stabilisation energy and the cohesive bonds'
+       * recoverable energy; separation, the stored energy of the points
+       * at their deactivation and the cohesive bonds' dissipation.
+       * Collective.
+       */
+      TimeIntegration::StateEnergy
+      state_energy() const override;
+
       /// The initial velocity (zero unless set_initial_velocity() was called).
       void
       initial_velocity(
@@ -161,10 +172,11 @@ namespace meshfrac
       particle_displacement(unsigned int i) const override;
 
       /// Every compute_forces() calls @p forces after the points' internal
-      /// force.
+      /// force; state_energy() adds @p energy.
       void
       add_particle_forces(
-        std::function<void(std::vector<dealii::Tensor<1, 3>> &)> forces)
+        std::function<void(std::vector<dealii::Tensor<1, 3>> &)> forces,
+        std::function<Fracture::ParticleForceEnergy()>           energy)
         override;
 
       /// Sum of the cell quadrature weights on all ranks [m^3].
@@ -418,6 +430,12 @@ namespace meshfrac
       /// add_particle_forces(), and their per owned particle sum.
       std::vector<std::function<void(std::vector<dealii::Tensor<1, 3>> &)>>
                                         particle_forces;
+      /// The energies of the particle forces.
+      std::vector<std::function<Fracture::ParticleForceEnergy()>>
+        particle_force_energies;
+      /// The stored energy of the points deactivated on this rank, at their
+      /// deactivation [J].
+      double deactivated_energy = 0;
       std::vector<dealii::Tensor<1, 3>> particle_force;
       /// Owned particles whose axial coefficient is held at zero.
       std::vector<unsigned int> constrained;

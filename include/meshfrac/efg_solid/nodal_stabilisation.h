@@ -75,6 +75,14 @@ namespace meshfrac
         const TimeIntegration::DistributedVector &u,
         TimeIntegration::DistributedVector       &internal_force) const;
 
+      /**
+       * The stabilisation energy of this rank's points at the ghosted
+       * displacement @p u, from its definition (the class documentation):
+       * the sum over the points of alpha M V sum_J |z_J|^2 / m.
+       */
+      double
+      energy(const TimeIntegration::DistributedVector &u) const;
+
     private:
       /// Per point: the linear fit data of the stabilisation.
       struct LinearFit

@@ -89,6 +89,14 @@ namespace meshfrac
       double
       dissipated_energy(MPI_Comm comm) const;
 
+      /**
+       * The recoverable energy of the bonds at the particle positions
+       * @p positions on all ranks [J]: a bond at opening delta > 0 on its
+       * unloading line holds a c t(delta) delta / 2. Collective.
+       */
+      double
+      stored_energy(const Positions &positions, MPI_Comm comm) const;
+
       /// Number of cohesive bonds not yet spent on all ranks (counted
       /// once). Collective.
       std::uint64_t
@@ -107,6 +115,11 @@ namespace meshfrac
       }
 
     private:
+      /// The traction t of the law at @p opening on the unloading line of
+      /// the largest opening @p max_opening (> 0) [Pa].
+      double
+      traction(double opening, double max_opening) const;
+
       struct Bond
       {
         unsigned int owned, partner;

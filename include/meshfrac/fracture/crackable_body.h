@@ -16,6 +16,21 @@ namespace meshfrac
   namespace Fracture
   {
     /**
+     * The energy that forces between particles hold (their part of the
+     * independent energy account, doc/theory.md section 1.6), from the
+     * state of the force law, not from the work of the forces.
+     */
+    struct ParticleForceEnergy
+    {
+      /// Recoverable energy [J].
+      double stored = 0;
+      /// Dissipated energy [J].
+      double dissipated = 0;
+    };
+
+
+
+    /**
      * What FractureModel needs from a discretised body to crack it: a
      * meshfree particle discretisation whose stress lives at local
      * integration points ("the points", numbered 0 ... n_local_points() - 1
@@ -58,11 +73,13 @@ namespace meshfrac
        * whenever the body computes its internal force, it calls @p forces
        * with particle_displacement() at the new displacement to add further
        * internal forces to its argument, one per owned particle (zero on
-       * entry). The callee must outlive the body's use.
+       * entry); @p energy gives the energy the forces hold at the current
+       * state, on all ranks (collective). Both must outlive the body's use.
        */
       virtual void
       add_particle_forces(
-        std::function<void(std::vector<dealii::Tensor<1, 3>> &)> forces) = 0;
+        std::function<void(std::vector<dealii::Tensor<1, 3>> &)> forces,
+        std::function<ParticleForceEnergy()>                     energy) = 0;
 
       /// Sum of the point weights on all ranks [m^3]. Collective.
       virtual double

@@ -71,6 +71,9 @@ namespace meshfrac
                                         &first_piola_kirchhoff_stress,
         const dealii::ArrayView<double> &plastic_work_increment) const override;
 
+      double
+      stored_energy_density(const MaterialPointState &state) const override;
+
       MaterialPointState
       initial_state() const override;
 

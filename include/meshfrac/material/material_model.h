@@ -49,6 +49,18 @@ namespace meshfrac
                                         &first_piola_kirchhoff_stress,
         const dealii::ArrayView<double> &plastic_work_increment) const = 0;
 
+      /**
+       * The elastic energy that @p state stores per unit reference volume
+       * [J/m^3], from its stress alone: the complementary energy
+       * tau : C(T)^-1 : tau / 2 = s : s / (4 G) + p^2 / (2 K) of the
+       * Kirchhoff stress tau (deviator s, mean p) with the moduli at the
+       * point's temperature. Not the work of the stress: the independent
+       * energy account (doc/theory.md section 1.6) compares it, with the
+       * plastic work, against the work of the forces.
+       */
+      virtual double
+      stored_energy_density(const MaterialPointState &state) const = 0;
+
       /// The state of an undeformed, unstressed point.
       virtual MaterialPointState
       initial_state() const = 0;

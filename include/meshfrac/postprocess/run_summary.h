@@ -63,6 +63,10 @@ namespace meshfrac
         /// Kinetic energy [J].
         double kinetic = 0, internal = 0, plastic = 0, external = 0,
                relative_error = 0;
+        /// The stored and separation energies of the independent account
+        /// [J] and its relative error (EnergyBalance::StateEnergy,
+        /// relative_account_error()).
+        double stored = 0, separation = 0, relative_account_error = 0;
       };
       /// The energies (explicit runs).
       std::optional<Energies> energies;

@@ -72,6 +72,15 @@ namespace meshfrac
       initial_state() const;
 
       /**
+       * The elastic energy that @p state stores per unit reference volume
+       * [J/m^3]: the bulk model's (Material::MaterialModel::
+       * stored_energy_density()) plus the transverse shear's,
+       * (S_13^2 + S_23^2) / (2 k G) with the shear correction k.
+       */
+      double
+      stored_energy_density(const FibrePointState &state) const;
+
+      /**
        * Advance @p state by @p time_step to the Green-Lagrange strain
        * @p strain (local frame; E_33 is not used) and return the second
        * Piola-Kirchhoff stress S in the local frame; adds the plastic work

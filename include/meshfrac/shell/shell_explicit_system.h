@@ -129,6 +129,15 @@ namespace meshfrac
         return critical_time_step;
       }
 
+      /**
+       * The independent energy account: stored, the elastic energy of the
+       * points of the cells not eroded (FibreMaterial::
+       * stored_energy_density() times the point weight); separation, the
+       * stored energy of the eroded cells at their erosion. Collective.
+       */
+      TimeIntegration::StateEnergy
+      state_energy() const override;
+
       /// The shortest element edge over the in-plane (dilatational) plate
       /// wave speed sqrt(E / (rho (1 - nu^2))), for comparison.
       double
@@ -246,6 +255,10 @@ namespace meshfrac
         bool                          eroded      = false;
       };
 
+      /// The elastic energy of the points of @p data [J].
+      double
+      stored_energy(const CellData &data) const;
+
       /// The data of a locally owned cell.
       const CellData &
       data(const CellIterator &cell) const;
@@ -270,6 +283,9 @@ namespace meshfrac
       const dealii::Triangulation<2, 3> &triangulation;
       const Shell::ShellModel            shell_model;
       const Shell::FibreMaterial         material;
+      /// The stored energy of the cells eroded on this rank, at their
+      /// erosion [J].
+      double eroded_energy = 0;
       const PressureFunction             pressure;
       const dealii::FESystem<2, 3>       fe;
       dealii::DoFHandler<2, 3>           dof_handler;

@@ -43,7 +43,7 @@ namespace meshfrac
       /// empty. Collective.
       std::function<void(const CentralDifference::StepInfo &)> after_step;
       /// The names of the columns that the solver adds to statistics.csv
-      /// after the loop's own (time ... energy_error).
+      /// after the loop's own (time ... energy_account_error).
       std::vector<std::string> column_names;
       /// The solver's part of a statistics row; may be empty (no fracture,
       /// no added columns). Collective.
@@ -62,7 +62,7 @@ namespace meshfrac
       unsigned int  steps    = 0;
       /// The simulated time reached [s].
       double        end_time = 0;
-      /// The energies at the end.
+      /// The energies at the end, with the state's of the last row.
       EnergyBalance energy;
       /// Wall time of the time loop [s].
       double wall_time = 0;
@@ -77,7 +77,9 @@ namespace meshfrac
      * @p settings with its Explicit dynamics settings; rows of
      * statistics.csv (time, step, dt, kinetic_energy, internal_energy,
      * plastic_work, external_work, broken_bonds, fragments, energy_error,
-     * then the solver's columns) and gauges.csv in @p directory at every
+     * stored_energy, separation_energy, energy_account_error (the
+     * independent account, ExplicitSystem::state_energy()), then the
+     * solver's columns) and gauges.csv in @p directory at every
      * Statistics interval and at the last step; the solution output at step 0, every Output
      * interval and the last step; progress lines on @p out. When the
      * integrator's instability guard stops the run, the state at which it

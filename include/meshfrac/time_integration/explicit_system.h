@@ -3,6 +3,8 @@
 
 #include <deal.II/lac/la_parallel_vector.h>
 
+#include <meshfrac/time_integration/energy_balance.h>
+
 namespace meshfrac
 {
   namespace TimeIntegration
@@ -62,6 +64,14 @@ namespace meshfrac
       {
         (void)velocity;
       }
+
+      /**
+       * The energies that the system holds, evaluated from its current
+       * state and not from the work of its forces (the independent energy
+       * account, doc/theory.md section 1.6). Collective.
+       */
+      virtual StateEnergy
+      state_energy() const = 0;
     };
   } // namespace TimeIntegration
 } // namespace meshfrac
