@@ -4,6 +4,7 @@
 // Helpers shared by the explicit-dynamics tests: the short tube section run
 // through Simulation, and reading its CSV and JSON output back.
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <deal.II/base/mpi.h>
@@ -40,6 +41,38 @@ namespace meshfrac_test
           }
       }
     return columns;
+  }
+
+  /**
+   * The largest error of the independent energy account (doc/theory.md
+   * section 1.6) over the rows of statistics.csv's columns @p statistics:
+   * |kinetic + stored + plastic + separation - external| over the peak
+   * energy of the whole run (the largest |kinetic|, |internal|, |external|
+   * of all rows; the column energy_account_error uses the peak so far,
+   * which is tiny in the first steps of a sudden load). NaN if any value
+   * is not a number, so that a check "below a bound" fails on it.
+   */
+  inline double
+  largest_account_error(const std::vector<std::vector<double>> &statistics)
+  {
+    const auto &kinetic = statistics.at(3), &internal = statistics.at(4),
+               &plastic = statistics.at(5), &external = statistics.at(6),
+               &stored = statistics.at(10), &separation = statistics.at(11);
+    double peak = 0;
+    for (unsigned int i = 0; i < kinetic.size(); ++i)
+      peak = std::max({peak,
+                       std::abs(kinetic[i]),
+                       std::abs(internal[i]),
+                       std::abs(external[i])});
+    double largest = 0;
+    for (unsigned int i = 0; i < kinetic.size(); ++i)
+      {
+        const double error = std::abs(kinetic[i] + stored[i] + plastic[i] +
+                                      separation[i] - external[i]) /
+                             peak;
+        largest = std::isnan(error) ? error : std::max(largest, error);
+      }
+    return largest;
   }
 
   /// A number entry of result/summary.json (NaN if it is missing).

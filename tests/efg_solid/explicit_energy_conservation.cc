@@ -24,6 +24,15 @@
 // of the peak energy); measured: 0.0014 % on 1 and 2 ranks, far inside the
 // 0.5 %.
 //
+// The independent energy account (doc/theory.md section 1.6: the elastic
+// energy of the points' stresses, not the work of the forces, plus kinetic
+// energy against the external work) must close to 0.25% of the peak energy
+// at every row: for this elastic run only the scheme's shadow term and the
+// hypoelastic update's departure from a potential (relative O(strain),
+// 1e-4 here) remain, while a stress update 1% too stiff shows as 1% of the
+// stored energy, which reaches the peak energy at each maximum expansion
+// (explicit_energy_account shows it fail). Printed in percent to 1e-4 %.
+//
 // Same output on 1 and 2 ranks.
 
 #include "explicit_test_tools.h"
@@ -76,6 +85,7 @@ main(int argc, char **argv)
         worst_second = std::max(worst_second, error);
     }
   const double simulated = t.empty() ? 0. : t.back();
+  const double account = meshfrac_test::largest_account_error(statistics);
 
   log << std::fixed << std::setprecision(2)
       << "simulated time / breathing period: " << simulated / period << '\n'
@@ -86,7 +96,9 @@ main(int argc, char **argv)
       << "%\n"
       << "  over periods 0-5: " << 100 * worst_first
       << "%, over periods 5-10: " << 100 * worst_second << "%\n"
-      << "plastic work / peak energy: " << 100 * max_plastic / peak << "%\n";
+      << "plastic work / peak energy: " << 100 * max_plastic / peak << "%\n"
+      << "max independent account error / peak energy: " << 100 * account
+      << "%\n";
   std::cout << "energy error " << worst << " (first half " << worst_first
             << ", second half " << worst_second << "), peak energy " << peak
             << " J, " << t.size() << " rows\n";
@@ -97,5 +109,7 @@ main(int argc, char **argv)
             "energy conserved to 0.5% of the peak energy over 10 periods");
   log.check(worst_second <= 1.5 * worst_first,
             "no drift: the error of periods 5-10 at most 1.5 x that of 0-5");
+  log.check(account < 2.5e-3,
+            "independent energy account to 0.25% of the peak energy");
   return log.status();
 }

@@ -12,6 +12,16 @@
 // - the balance kinetic + internal = external still holds to 0.5% of the
 //   peak energy (plastic dissipation is a part of the internal work, so a
 //   stress update that lost or created energy would show here);
+// - the independent energy account (doc/theory.md section 1.6: the elastic
+//   energy of the stresses plus the points' own plastic increments plus
+//   kinetic energy against the external work, not an identity of the
+//   scheme) closes to 0.5% of the peak energy at every row. Measured
+//   0.134% (EFG) and 0.117% (shell); what a consistent law leaves is the
+//   work balance's shadow term, the O(dt) booking of the plastic work and
+//   the thermal expansion work of the plastic heating (together 0.28% in
+//   explicit_energy_account's Zhou bar at the default Courant factor),
+//   while a 1% stiffness error of the stress update adds ~1% of the stored
+//   energy (about 0.3 of the peak here);
 // - the tube keeps a permanent expansion: the hoop strain at the end of
 //   the run exceeds the elastic static value (1 - nu^2) p R / (E h).
 // Run over 30 us (about 1.2 breathing periods), with the EFG solver and
@@ -57,6 +67,8 @@ main(int argc, char **argv)
           bounded =
             bounded && plastic >= 0 && plastic <= internal * (1 + 1e-12);
         }
+      const double account       = meshfrac_test::largest_account_error(
+        statistics);
       const double plastic       = statistics[5][n - 1];
       const double internal      = statistics[4][n - 1];
       const double final_strain  = gauges[1].back();
@@ -67,11 +79,15 @@ main(int argc, char **argv)
                 << ", final hoop strain " << final_strain << " (elastic static "
                 << static_strain << ")\n";
       log << method << ": plastic work / internal energy at the end: "
-          << std::setprecision(2) << plastic / internal << '\n';
+          << std::setprecision(2) << plastic / internal
+          << ", largest account error " << std::setprecision(3)
+          << 100 * account << "% of the peak energy\n";
       log.check(plastic > 0.01 * internal, "plastic work is positive");
       log.check(bounded, "0 <= plastic work <= internal energy at every row");
       log.check(worst < 5e-3 * peak,
                 "energy balance with plastic work to 0.5% of the peak energy");
+      log.check(account < 5e-3,
+                "independent energy account to 0.5% of the peak energy");
       log.check(final_strain > static_strain, "permanent expansion");
     }
   return log.status();

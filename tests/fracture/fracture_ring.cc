@@ -31,9 +31,15 @@
 //   unchanged from 3.05 us to 6 us).
 // - energy balance after fracture: the largest energy error (kinetic +
 //   internal - external, over the peak energy) over the whole run stays
-//   below 1e-3. A deactivated point releases its elastic energy into the
-//   internal work; had that been lost, the error would be of the order of
-//   the drop of the internal energy at fracture (~8% of the peak energy).
+//   below 1e-3 (the scheme's identity), and the independent account
+//   (doc/theory.md section 1.6: the elastic energy of the active points'
+//   stresses, the stored energy of the deactivated points at their
+//   deactivation, kinetic energy, against the external work) closes to
+//   0.25% of the peak energy (measured 0.047%). Had the release of a
+//   deactivated point been lost, the account would be off by the stored
+//   energy of the deactivated points (measured: 2.4% of the peak energy at
+//   the end, ten times the bound; with the cohesive bonds their energy is
+//   10%); the work balance cannot see it.
 //
 // - fracture energy: the same ring with Fracture energy G_c = 30 kJ/m^2
 //   (cohesive bonds, Fracture::CohesiveBonds). Once its cracks have opened
@@ -42,7 +48,10 @@
 //   closed ring, n cross-sections of 4 x 0.89 mm. The bond shares (area
 //   V / S(n), cosine to the normal) make this exact for a uniform lattice
 //   in the bulk; the free faces of the wall, 2 cells thick, perturb them
-//   (measured: 1.0104). Checked within 2%, with the energy balance.
+//   (measured: 1.0104). Checked within 2%, with the energy balance and the
+//   independent account (here with the cohesive bonds' recoverable energy
+//   a c t delta / 2 and dissipation a c sigma_c delta_max / 2 from the
+//   law, Fracture::CohesiveBonds).
 //
 // The printed values are the same on 1 and 2 ranks (the facets are gathered
 // and sorted by position, bond breaking and the fragment count are
@@ -139,9 +148,15 @@ main(int argc, char **argv)
 
   const double largest_error =
     *std::max_element(energy_error.begin(), energy_error.end());
+  const double account = meshfrac_test::largest_account_error(statistics);
   log << std::scientific << std::setprecision(1)
-      << "largest energy error / peak energy: " << largest_error << '\n';
+      << "largest energy error / peak energy: " << largest_error << '\n'
+      << std::fixed << std::setprecision(4)
+      << "largest independent account error / peak energy: " << 100 * account
+      << "%\n";
   log.check(largest_error < 1e-3, "energy balance holds after fracture");
+  log.check(account < 2.5e-3,
+            "independent energy account holds after fracture (0.25%)");
 
   // The same ring with a fracture energy.
   const double G_c = 3e4;
@@ -152,7 +167,7 @@ main(int argc, char **argv)
   const auto cohesive = meshfrac_test::read_csv("cohesive/statistics.csv");
   const std::vector<double> &cohesive_fragments = cohesive[8],
                             &cohesive_error     = cohesive[9],
-                            &dissipated         = cohesive[15];
+                            &dissipated         = cohesive[18];
   const double separated = cohesive_fragments.back() * G_c * h * length;
   log << std::fixed << std::setprecision(0)
       << "with G_c = 30 kJ/m^2: fragments " << cohesive_fragments.back()
@@ -165,7 +180,13 @@ main(int argc, char **argv)
   log << std::scientific << std::setprecision(1)
       << "largest energy error / peak energy: " << largest_cohesive_error
       << '\n';
+  const double cohesive_account = meshfrac_test::largest_account_error(cohesive);
+  log << std::fixed << std::setprecision(4)
+      << "largest independent account error / peak energy: "
+      << 100 * cohesive_account << "%\n";
   log.check(largest_cohesive_error < 1e-3,
             "energy balance holds with the cohesive work");
+  log.check(cohesive_account < 2.5e-3,
+            "independent energy account holds with the cohesive bonds (0.25%)");
   return log.status();
 }

@@ -13,6 +13,15 @@
 // Also: no drift - the largest error of periods 5-10 is at most 1.5 times
 // that of periods 0-5. Printed in percent to 1e-4 %.
 //
+// The independent energy account (doc/theory.md section 1.6: the elastic
+// energy of the points' stresses, not the work of the forces, plus kinetic
+// energy against the external work) must close to 0.25% of the peak energy
+// at every row: for this elastic run only the scheme's shadow term and the
+// hypoelastic update's departure from a potential (relative O(strain),
+// 1e-4 here) remain, while a stress update 1% too stiff shows as 1% of the
+// stored energy, which reaches the peak energy at each maximum expansion
+// (explicit_energy_account shows it fail). Printed in percent to 1e-4 %.
+//
 // Same output on 1 and 2 ranks.
 
 #include "shell_explicit_test_tools.h"
@@ -50,6 +59,7 @@ main(int argc, char **argv)
         std::max(half, std::abs(kinetic[i] + internal[i] - external[i]) / peak);
     }
   const double largest = std::max(worst[0], worst[1]);
+  const double account = meshfrac_test::largest_account_error(s);
 
   log << std::fixed << std::setprecision(2)
       << "simulated time / breathing period: " << t.back() / period << '\n'
@@ -57,7 +67,9 @@ main(int argc, char **argv)
       << "max |kinetic + internal - external| / peak energy: " << 100 * largest
       << "%\n"
       << "  over periods 0-5: " << 100 * worst[0]
-      << "%, over periods 5-10: " << 100 * worst[1] << "%\n";
+      << "%, over periods 5-10: " << 100 * worst[1] << "%\n"
+      << "max independent account error / peak energy: " << 100 * account
+      << "%\n";
   std::cout << "energy error " << largest << ", peak energy " << peak << " J, "
             << t.size() << " rows\n";
   log.check(t.back() >= end * (1 - 1e-9), "10 breathing periods simulated");
@@ -65,5 +77,7 @@ main(int argc, char **argv)
             "energy conserved to 0.5% of the peak energy over 10 periods");
   log.check(worst[1] <= 1.5 * worst[0],
             "no drift: the error of periods 5-10 at most 1.5 x that of 0-5");
+  log.check(account < 2.5e-3,
+            "independent energy account to 0.25% of the peak energy");
   return log.status();
 }
