@@ -7,6 +7,7 @@
 #include <iomanip>
 #include <iostream>
 #include <meshfrac/application/simulation.h>
+#include <meshfrac/core/memory_usage.h>
 #include <meshfrac/core/input_error.h>
 #include <meshfrac/core/mpi_tools.h>
 #include <meshfrac/core/output_directory.h>
@@ -108,6 +109,12 @@ namespace meshfrac
     else
       run_efg(summary);
     summary.total_wall_time_s = timer.wall_time();
+    const double peak         = peak_resident_memory();
+    Postprocess::RunSummary::Memory memory =
+      summary.memory.value_or(Postprocess::RunSummary::Memory());
+    memory.peak_max = Utilities::MPI::max(peak, comm);
+    memory.peak_sum = Utilities::MPI::sum(peak, comm);
+    summary.memory  = memory;
     if (!summary.wall_time_s)
       summary.wall_time_s = summary.total_wall_time_s;
     run_on_root(comm, [&]() {

@@ -41,6 +41,17 @@ namespace meshfrac
       set("particle_steps_per_second", particle_steps_per_second);
       set("time_output_s", time_output_s);
       set("total_wall_time_s", total_wall_time_s);
+      if (memory)
+        {
+          json.set("peak_memory_bytes", memory->peak_max);
+          json.set("peak_memory_bytes_sum", memory->peak_sum);
+          if (n_particles && *n_particles > 0)
+            json.set("bytes_per_particle", memory->peak_sum / *n_particles);
+          if (memory->loop_start_max && memory->loop_end_max &&
+              *memory->loop_start_max > 0)
+            json.set("memory_growth",
+                     *memory->loop_end_max / *memory->loop_start_max - 1);
+        }
       json.append(solver_keys);
       return json;
     }

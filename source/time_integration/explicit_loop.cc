@@ -1,5 +1,6 @@
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/timer.h>
+#include <meshfrac/core/memory_usage.h>
 #include <meshfrac/postprocess/csv_writer.h>
 #include <meshfrac/postprocess/progress_reporter.h>
 #include <meshfrac/time_integration/explicit_loop.h>
@@ -107,6 +108,8 @@ namespace meshfrac
         last_output_time = time;
       };
 
+      const double memory_at_start =
+        Utilities::MPI::max(resident_memory(), comm);
       Timer loop_timer(comm, true);
       try
         {
@@ -157,7 +160,9 @@ namespace meshfrac
               last_time,
               balance,
               loop_timer.wall_time(),
-              Utilities::MPI::max(output_time, comm)};
+              Utilities::MPI::max(output_time, comm),
+              memory_at_start,
+              Utilities::MPI::max(resident_memory(), comm)};
     }
 
 
@@ -185,6 +190,10 @@ namespace meshfrac
       summary.particle_steps_per_second =
         wall > 0 ? n_particles * result.steps / wall : 0.;
       summary.time_output_s = result.output_time;
+      Postprocess::RunSummary::Memory memory;
+      memory.loop_start_max = result.memory_at_start;
+      memory.loop_end_max   = result.memory_at_end;
+      summary.memory        = memory;
     }
   } // namespace TimeIntegration
 } // namespace meshfrac

@@ -118,7 +118,7 @@ main(int argc, char **argv)
                         "summary.json");
   out << "summary.json:\n";
   static const std::regex skipped(
-    "wall_time|per_second|time_.*_s\"|n_mpi_ranks");
+    "wall_time|per_second|time_.*_s\"|n_mpi_ranks|memory|bytes_per");
   for (std::string line; std::getline(summary, line);)
     if (!std::regex_search(line, skipped))
       out << normalise_numbers(line) << '\n';

@@ -90,6 +90,23 @@ namespace meshfrac
       std::optional<double> wall_time_s, particle_steps_per_second,
         time_output_s, total_wall_time_s;
 
+      /// The memory of a run (resident set sizes, bytes).
+      struct Memory
+      {
+        /** @var peak_sum
+         * The sum over the ranks of their peak resident memory. */
+        /// The largest peak resident memory of a rank (VmHWM).
+        double peak_max = 0, peak_sum = 0;
+        /// Explicit runs: the largest resident memory of a rank when the
+        /// time loop starts (after the set-up) and when it ends.
+        std::optional<double> loop_start_max, loop_end_max;
+      };
+      /// The memory: peak_memory_bytes (max over ranks),
+      /// peak_memory_bytes_sum, bytes_per_particle (the sum over
+      /// n_particles) and, for explicit runs, memory_growth (the loop's
+      /// end over its start, minus one).
+      std::optional<Memory> memory;
+
       /// The keys a solver adds (crack statistics, solver reports, ...).
       JsonSummary solver_keys;
 

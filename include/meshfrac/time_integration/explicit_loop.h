@@ -69,6 +69,12 @@ namespace meshfrac
       /// The part of wall_time spent writing the solution output (the
       /// largest over the ranks) [s].
       double output_time = 0;
+      /** @var memory_at_end
+       * The largest resident memory of a rank at the end of the loop
+       * [bytes]. */
+      /// The largest resident memory of a rank when the loop starts
+      /// [bytes].
+      double memory_at_start = 0, memory_at_end = 0;
     };
 
     /**
@@ -96,8 +102,9 @@ namespace meshfrac
     /**
      * The summary of an explicit run: analysis, n_mpi_ranks, steps,
      * end_time, the energies and their error, wall_time_s,
-     * particle_steps_per_second (@p n_particles x steps / wall time) and
-     * time_output_s (the solution output's share of the wall time).
+     * particle_steps_per_second (@p n_particles x steps / wall time),
+     * time_output_s (the solution output's share of the wall time) and the
+     * loop's memory at its start and end.
      */
     void
     add_explicit_summary(Postprocess::RunSummary  &summary,
