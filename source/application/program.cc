@@ -15,6 +15,17 @@ namespace meshfrac
       return "usage: " + program.name +
              " FILE.prm | --print-parameters | --help";
     }
+
+    /// @p text with its control characters (a binary file given as the
+    /// parameter file) shown as '?', so that the error stays one line.
+    std::string
+    printable(std::string text)
+    {
+      for (char &c : text)
+        if ((c >= 0 && c < ' ') || c == 127)
+          c = '?';
+      return text;
+    }
   } // namespace
 
 
@@ -76,6 +87,7 @@ namespace meshfrac
         error_message =
           program.name + ": error: " + collapse_whitespace(e.what());
       }
+    error_message = printable(error_message);
     if (is_root)
       std::cerr << error_message << std::endl;
     return 1;

@@ -7,8 +7,8 @@
 #include <iomanip>
 #include <iostream>
 #include <meshfrac/application/simulation.h>
-#include <meshfrac/core/memory_usage.h>
 #include <meshfrac/core/input_error.h>
+#include <meshfrac/core/memory_usage.h>
 #include <meshfrac/core/mpi_tools.h>
 #include <meshfrac/core/output_directory.h>
 #include <meshfrac/core/parameter_file.h>
@@ -101,13 +101,30 @@ namespace meshfrac
     check_availability();
 
     const std::filesystem::path directory(parameters.output_directory);
-    run_on_root(comm, [&]() { prepare_output_directory(directory, prm); });
+    // Known on rank 0 only: whether this run created the directory.
+    bool created = false;
+    run_on_root(comm, [&]() {
+      created = !std::filesystem::exists(directory);
+      prepare_output_directory(directory, prm);
+    });
     Postprocess::RunSummary summary;
-    if (parameters.solver.method == SolverParameters::Method::mindlin_shell &&
-        !parameters.solver.mesh_only())
-      run_shell(summary);
-    else
-      run_efg(summary);
+    try
+      {
+        if (parameters.solver.method ==
+              SolverParameters::Method::mindlin_shell &&
+            !parameters.solver.mesh_only())
+          run_shell(summary);
+        else
+          run_efg(summary);
+      }
+    catch (const InputError &)
+      {
+        // Bad input found during the set-up (a table's contents, a mesh
+        // entry): a directory this run created holds nothing of use.
+        if (created)
+          std::filesystem::remove_all(directory);
+        throw;
+      }
     summary.total_wall_time_s = timer.wall_time();
     const double peak         = peak_resident_memory();
     Postprocess::RunSummary::Memory memory =

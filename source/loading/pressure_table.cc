@@ -4,6 +4,7 @@
 #include <fstream>
 #include <iomanip>
 #include <meshfrac/core/input_error.h>
+#include <meshfrac/core/parameter_file.h>
 #include <meshfrac/loading/pressure_table.h>
 #include <sstream>
 
@@ -214,6 +215,12 @@ namespace meshfrac
                            "a time and one pressure per station");
           if (n > 0 && !(row[0] > table.times.back()))
             reader.fail("the times must increase strictly");
+          for (std::size_t j = 1; j < row.size(); ++j)
+            if (row[j] < 0)
+              reader.fail("the pressures are absolute and must not be "
+                          "negative (station " +
+                          std::to_string(j) + ": " + format_number(row[j]) +
+                          " Pa)");
           table.add_row(row[0],
                         std::vector<double>(row.begin() + 1, row.end()));
         }

@@ -166,6 +166,103 @@ main(int argc, char **argv)
                   "The entry value -1 for the entry named Stabilisation "
                   "factor does not match the given pattern");
 
+  // Material constants (rejected when the parameters are read).
+  check_bad_input(log,
+                  "zero_density",
+                  "subsection Material\n  set Density = 0\nend\n" + mesh_only,
+                  "Material/Density = 0 must be positive");
+  check_bad_input(log,
+                  "negative_modulus",
+                  "subsection Material\n  set Young's modulus = -1\nend\n" +
+                    mesh_only,
+                  "Material/Young's modulus = -1 must be positive");
+  check_bad_input(log,
+                  "incompressible",
+                  "subsection Material\n  set Poisson's ratio = 0.5\nend\n" +
+                    mesh_only,
+                  "Material/Poisson's ratio = 0.5 must lie in (-1, 0.5)");
+  check_bad_input(log,
+                  "zero_yield_stress",
+                  "subsection Material\n  set Yield stress = 0\nend\n" +
+                    mesh_only,
+                  "Material/Yield stress = 0 must be positive");
+  check_bad_input(log,
+                  "small_support",
+                  "subsection EFG\n  set Support factor = 0.5\nend\n" +
+                    mesh_only,
+                  "EFG/Support factor = 0.5 must be larger than 1");
+  check_bad_input(log,
+                  "gauge_in_notch",
+                  "subsection Output\n  set Gauge points = g1:0.457:0\nend\n" +
+                    mesh_only,
+                  "Output/Gauge points: gauge 'g1' at x = 0.457, angle 0 deg "
+                  "lies in the notch");
+
+  // Bad pressure tables, found when the run's load is set up (after the
+  // output directory exists: the run removes the directory it created).
+  const std::string short_run =
+    "subsection Geometry\n  set Tube length = 0.02\n"
+    "  set Notch length = 0.005\n  set Notch axial position = 0.01\nend\n"
+    "subsection Solver\n  set End time = 2e-8\nend\n"
+    "subsection Output\n  set Gauge points = g1:0.005:180\nend\n";
+  const auto table_input = [&](const std::string &name,
+                               const std::string &last_row) {
+    std::ofstream(name + ".txt")
+      << "meshfrac-pressure-history 1\nstations 2 0 1\ntimes 2\n"
+      << "0 1e5 1e5\n"
+      << last_row << '\n';
+    return short_run + "subsection Loading\n  set Model = pressure table\n"
+                       "  set Table file = " +
+           name + ".txt\nend\n";
+  };
+  check_bad_input(log,
+                  "table_times_decrease",
+                  table_input("table_times_decrease", "-1 1e5 1e5"),
+                  "line 5: the times must increase strictly");
+  check_bad_input(log,
+                  "table_nan",
+                  table_input("table_nan", "1 nan 1e5"),
+                  "line 5: expected 3 numbers");
+  check_bad_input(log,
+                  "table_negative",
+                  table_input("table_negative", "1 -3e5 1e5"),
+                  "line 5: the pressures are absolute and must not be "
+                  "negative");
+  check_bad_input(log,
+                  "output_directory",
+                  "set Output directory = /proc/meshfrac_forbidden\n",
+                  "Output directory = /proc/meshfrac_forbidden: cannot create "
+                  "the directory");
+
+  // Not a parameter file: one printable line naming the file and its line.
+  {
+    std::ofstream("binary.prm") << "\x7f" << "ELF\x02\x01\x01\n\x03\x04";
+    const Result result = run_meshfrac("binary.prm");
+    const std::string line =
+      result.stderr_lines.empty() ? "" : result.stderr_lines[0];
+    log << "binary file: exit status " << result.status << ", stderr: " << line
+        << '\n';
+    log.check(result.status != 0 && result.stderr_lines.size() == 1 &&
+                line.rfind("meshfrac: error: binary.prm:1: The line <?ELF",
+                           0) == 0,
+              "a binary file gives one printable error line");
+  }
+
+  // CRLF line endings (a file from Windows) run like LF ones.
+  {
+    std::string text = "set Output directory = out_crlf\n" + short_run;
+    for (std::size_t at = text.find('\n'); at != std::string::npos;
+         at = text.find('\n', at + 2))
+      text.replace(at, 1, "\r\n");
+    std::ofstream("crlf.prm") << text;
+    std::filesystem::remove_all("out_crlf");
+    const Result result = run_meshfrac("crlf.prm");
+    log << "CRLF file: exit status " << result.status << '\n';
+    log.check(result.status == 0 && result.stderr_lines.empty() &&
+                std::filesystem::exists("out_crlf/summary.json"),
+              "a CRLF parameter file runs");
+  }
+
   // A missing file.
   {
     const Result result = run_meshfrac("no_such_file.prm");
