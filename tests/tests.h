@@ -11,12 +11,41 @@
 // values).
 
 #include <deal.II/base/mpi.h>
+
+#include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <iomanip>
 #include <string>
 
 namespace meshfrac_test
 {
+  /**
+   * @p value written as "M x10^E", the mantissa M in [1, 10) with
+   * @p decimals decimals and the decimal exponent E ("0" for 0). numdiff
+   * (its separators include the space and the ^) compares the mantissa
+   * with its absolute tolerance 1e-6 and the exponent exactly, so a small
+   * number such as a strain 2.9e-4 is compared to its printed digits (up to
+   * 6 decimals), whatever its magnitude, where the plain 2.9e-4 would pass
+   * numdiff's absolute tolerance whatever its value.
+   */
+  inline std::string
+  pinned_scientific(const double value, const int decimals)
+  {
+    if (value == 0 || !std::isfinite(value))
+      return value == 0 ? "0" : std::to_string(value);
+    int    exponent = static_cast<int>(std::floor(std::log10(std::abs(value))));
+    char   buffer[64];
+    double mantissa = value / std::pow(10., exponent);
+    std::snprintf(buffer, sizeof(buffer), "%.*f", decimals, mantissa);
+    if (std::abs(std::stod(buffer)) >= 10) // rounded up to the next decade
+      mantissa /= 10, ++exponent;
+    else if (std::abs(std::stod(buffer)) < 1) // log10 rounded down
+      mantissa *= 10, --exponent;
+    std::snprintf(buffer, sizeof(buffer), "%.*f", decimals, mantissa);
+    return std::string(buffer) + " x10^" + std::to_string(exponent);
+  }
+
   class Log
   {
   public:
