@@ -27,9 +27,11 @@ main()
         graded_cell_lengths(c.length, c.fine, c.coarse, c.ratio, c.fine_length);
       const double sum   = std::accumulate(cells.begin(), cells.end(), 0.);
       const double scale = cells.front() / c.fine;
-      log << "segment " << c.length << ": " << cells.size() << " cells, first "
-          << cells.front() << ", last " << cells.back() << ", scale " << scale
-          << '\n';
+      // Lengths in mm: numdiff's absolute tolerance 1e-6 then pins them to
+      // 8 digits.
+      log << "segment [mm] " << c.length * 1e3 << ": " << cells.size()
+          << " cells, first " << cells.front() * 1e3 << ", last "
+          << cells.back() * 1e3 << ", scale " << scale << '\n';
       log.check(std::abs(sum - c.length) < 1e-14 * c.length,
                 "cells add up to the length");
       log.check(std::abs(scale - 1) <= c.coarse / (2 * c.length) + 1e-12,

@@ -63,8 +63,10 @@ namespace
     const auto close = [](const double a, const double b) {
       return std::abs(a - b) <= 1e-12 * std::abs(a);
     };
-    log << label << ": volume api " << api.material_volume << ", geo "
-        << geo.material_volume << '\n';
+    // In mm^3 and mm^2: numdiff's absolute tolerance 1e-6 then pins them to
+    // 8 digits.
+    log << label << ": volume [mm^3] api " << api.material_volume * 1e9
+        << ", geo " << geo.material_volume * 1e9 << '\n';
     log.check(close(api.material_volume, geo.material_volume),
               label + " same volume");
     for (const auto &[id, area] : api.boundary_areas)
@@ -72,8 +74,9 @@ namespace
         const auto   found = geo.boundary_areas.find(id);
         const double other =
           found == geo.boundary_areas.end() ? 0. : found->second;
-        log << label << ": " << Geometry::BoundaryIds::name(id) << " area api "
-            << area << ", geo " << other << '\n';
+        log << label << ": " << Geometry::BoundaryIds::name(id)
+            << " area [mm^2] api " << area * 1e6 << ", geo " << other * 1e6
+            << '\n';
         log.check(close(area, other),
                   label + " same " + Geometry::BoundaryIds::name(id) + " area");
       }

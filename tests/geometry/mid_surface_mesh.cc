@@ -97,16 +97,18 @@ main(int argc, char **argv)
   const double strip_error = strip_area / (g.notch_width * g.notch_length) - 1;
   log << n_cells << " cells, largest chord angle " << largest_angle << '\n';
   log.check(n_cells > 0 && n_quads == n_cells, "all cells are quadrilaterals");
-  log << "mid-surface area relative error " << area_error << " (allowed ["
-      << -bound << ", 0])\n";
+  // Relative errors in ppm (1e-6): numdiff's absolute tolerance 1e-6 then
+  // pins them to 8 digits.
+  log << "mid-surface area relative error [ppm] " << area_error * 1e6
+      << " (allowed [" << -bound * 1e6 << ", 0])\n";
   log.check(area_error <= 0 && area_error >= -bound, "mid-surface area");
   log.check(std::abs(strip_error) < 1e-10,
             "notch strip area is w L_n to 1e-10");
   for (unsigned int e = 0; e < 2; ++e)
     {
       const double error = end_lengths[e] / (2 * M_PI * mid_radius) - 1;
-      log << (e == 0 ? "ignition" : "far") << " end length relative error "
-          << error << '\n';
+      log << (e == 0 ? "ignition" : "far")
+          << " end length relative error [ppm] " << error * 1e6 << '\n';
       log.check(error <= 0 && error >= -bound, "end circle length");
     }
   return log.status();

@@ -79,15 +79,20 @@ namespace
     log.check(measures.n_cells > 0 && measures.n_hexahedra == measures.n_cells,
               "all cells are hexahedra");
 
+    // Printed in mm^3 or mm^2 and the relative errors in ppm (1e-6), so
+    // that numdiff's absolute tolerance 1e-6 pins them to 8 digits.
     const auto report = [&](const std::string &what,
                             const double       computed,
                             const double       exact,
                             const double       lower,
                             const double       upper) {
       const double error = (computed - exact) / exact;
-      log << "  " << what << ": mesh " << computed << ", exact " << exact
-          << ", relative error " << error << " (allowed [" << lower << ", "
-          << upper << "])\n";
+      const bool   volume = (what == "material volume");
+      const double mm     = volume ? 1e9 : 1e6;
+      log << "  " << what << (volume ? " [mm^3]" : " [mm^2]") << ": mesh "
+          << computed * mm << ", exact " << exact * mm
+          << ", relative error [ppm] " << error * 1e6 << " (allowed ["
+          << lower * 1e6 << ", " << upper * 1e6 << "])\n";
       log.check(error >= lower && error <= upper, label + " " + what);
     };
     const double volume_bound    = 1.02 * dtheta * dtheta / 6;
