@@ -14,7 +14,9 @@ namespace meshfrac_test
 {
   /**
    * Write "NAME: value V (reference R, relative error E, N unknowns)" and
-   * check |E| <= @p tolerance. Returns the relative error.
+   * check |E| <= @p tolerance. Returns the relative error. V and R are
+   * written by pinned_scientific() with 5 decimals (compared to their 6
+   * digits however small), E with 4 decimals.
    */
   inline double
   report_obstacle(Log                                                 &log,
@@ -23,8 +25,8 @@ namespace meshfrac_test
                   const double tolerance)
   {
     const double error = result.relative_error();
-    log << name << ": value " << std::setprecision(5) << std::scientific
-        << result.value << " (reference " << result.reference
+    log << name << ": value " << pinned_scientific(result.value, 5)
+        << " (reference " << pinned_scientific(result.reference, 5)
         << ", relative error " << std::fixed << std::setprecision(4) << error
         << ", " << result.n_dofs << " unknowns)\n"
         << std::defaultfloat << std::setprecision(8);

@@ -56,9 +56,10 @@ namespace
     const double R = 0.5 * (geometry.inner_radius() + geometry.outer_radius());
     double       error = 0;
     log << (fixed_ends ? "fixed ends" : "free ends") << ": " << report.n_cells
-        << " elements, " << report.n_dofs << " unknowns; expected hoop strain "
+        << " elements, " << report.n_dofs
+        << " unknowns; expected hoop strain [microstrain] "
         << std::setprecision(6)
-        << expected * p * R /
+        << 1e6 * expected * p * R /
              (material.youngs_modulus * geometry.wall_thickness)
         << "\n";
     for (const double degrees : {0., 90., 180., 270.})
@@ -73,7 +74,8 @@ namespace
         const double relative = strain * material.youngs_modulus *
                                   geometry.wall_thickness / (expected * p * R) -
                                 1;
-        log << "  angle " << degrees << ": hoop strain " << strain
+        log << "  angle " << degrees << ": hoop strain [microstrain] "
+            << 1e6 * strain
             << ", relative error " << std::fixed << std::setprecision(5)
             << relative << std::defaultfloat << std::setprecision(6) << '\n';
         error = std::max(error, std::abs(relative));
