@@ -42,7 +42,7 @@ main()
     result.measured_front_speed / result.cj.detonation_speed - 1;
   log << "U_CJ = " << result.cj.detonation_speed
       << " m/s, Arrhenius front speed " << result.measured_front_speed
-      << " m/s (error " << error << ")\n";
+      << " m/s (relative error [ppm] " << 1e6 * error << ")\n";
   log.check(std::abs(error) < 0.02,
             "Arrhenius detonation speed within 2% of U_CJ");
   log.check(std::abs(result.mass_change) < 1e-12 &&

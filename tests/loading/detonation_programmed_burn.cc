@@ -46,7 +46,8 @@ main()
   const double speed_error =
     result.measured_front_speed / cj.detonation_speed - 1;
   log << "U_CJ = " << cj.detonation_speed << " m/s, measured front speed "
-      << result.measured_front_speed << " m/s (error " << speed_error << ")\n";
+      << result.measured_front_speed << " m/s (relative error [ppm] "
+      << 1e6 * speed_error << ")\n";
   log.check(std::abs(speed_error) < 0.02, "front speed within 2% of U_CJ");
 
   const TaylorZeldovich flow(cj);
@@ -72,8 +73,8 @@ main()
   const double plateau_error =
     result.plateau_pressure / cj.plateau_pressure - 1;
   log << "closed-end plateau " << result.plateau_pressure
-      << " Pa, p3 = " << cj.plateau_pressure << " Pa (error " << plateau_error
-      << ")\n";
+      << " Pa, p3 = " << cj.plateau_pressure << " Pa (relative error [ppm] "
+      << 1e6 * plateau_error << ")\n";
   log.check(std::abs(plateau_error) < 0.02,
             "closed-end plateau within 2% of p3");
 

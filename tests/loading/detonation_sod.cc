@@ -161,7 +161,9 @@ main()
       const double       plateau_p = solver.state(i_plateau).pressure;
       const double       plateau_u = solver.state(i_plateau).velocity;
       errors.push_back(l1);
-      log << n << " cells: L1(density error) = " << l1
+      // L1 in units of 1e-3 (of the left density 1): numdiff's absolute
+      // tolerance 1e-6 then compares all the printed digits.
+      log << n << " cells: 1e3 L1(density error) = " << 1e3 * l1
           << ", p at x = 0.62: " << plateau_p << ", u: " << plateau_u
           << ", steps " << solver.n_steps() << '\n';
       if (n == 400)

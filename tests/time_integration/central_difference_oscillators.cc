@@ -150,14 +150,20 @@ main(int argc, char **argv)
   log << std::scientific << std::setprecision(4);
   log << "steps " << integrator.n_steps() << ", dt " << dt << ", omega_max dt "
       << wdt << '\n';
-  log << "largest deviation from the discrete closed form / peak: " << max_error
-      << '\n';
+  // The deviation is round-off (~1e-14, different on 1 and 2 ranks): not
+  // printed as a number, only against 1e-12.
+  log << "largest deviation from the discrete closed form / peak: "
+      << (max_error < 1e-12 ? "below 1e-12" : "ABOVE 1e-12") << '\n';
   log.check(max_error < 1e-9,
             "displacements follow the closed-form leapfrog solution");
   log << "peak of oscillator 0 / (2F/k): " << peak << '\n';
   log.check(std::abs(peak - 1) < 0.01, "peak response is twice the static one");
-  log << "largest relative energy balance error: " << max_energy_error
-      << " (bound " << wdt * wdt / 4 << ")\n";
+  // In percent with 5 significant digits, so that numdiff's absolute
+  // tolerance 1e-6 compares all of them.
+  log << "largest relative energy balance error [%]: " << std::fixed
+      << std::setprecision(5) << 100 * max_energy_error << " (bound "
+      << 100 * wdt * wdt / 4 << ")\n"
+      << std::scientific << std::setprecision(4);
   log.check(max_energy_error < wdt * wdt / 4,
             "energy balance within (omega dt)^2/4");
 
