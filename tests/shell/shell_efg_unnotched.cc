@@ -73,8 +73,8 @@ main(int argc, char **argv)
                    shell      = first_peak(gauges[1][g]),
                    difference = shell / efg - 1;
       const std::string name  = "g" + std::to_string(10 * g);
-      log << name << ": first peak EFG " << std::setprecision(4) << 1e3 * efg
-          << "e-3, shell " << 1e3 * shell << "e-3, difference "
+      log << name << ": first peak [microstrain] EFG " << std::setprecision(1)
+          << 1e6 * efg << ", shell " << 1e6 * shell << ", difference "
           << std::setprecision(2) << 100 * difference << "%\n";
       log.check(std::abs(difference) < 0.03, name + ": first peaks within 3%");
     }
