@@ -26,6 +26,20 @@ macro(meshfrac_pickup_tests)
     foreach(_test ${_meshfrac_tests})
       string(REGEX REPLACE "\\.mpirun=[0-9]+" "" _executable "${_test}")
       set_tests_properties(${_test} PROPERTIES RESOURCE_LOCK "${_executable}")
+      # deal.II's run step of a NAME.prm test depends on the driver only, so
+      # an edited parameter file (its "# check:" lines) would not rerun the
+      # test: make the run depend on the file too.
+      if(_test MATCHES "^[^/]+/([^.]+)(\\.mpirun=([0-9]+))?\\.([a-z]+)$")
+        set(_name "${CMAKE_MATCH_1}")
+        set(_directory "${CMAKE_CURRENT_BINARY_DIR}/${_name}.${CMAKE_MATCH_4}")
+        if(CMAKE_MATCH_3)
+          string(APPEND _directory "/mpirun=${CMAKE_MATCH_3}")
+        endif()
+        if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${_name}.prm")
+          add_custom_command(OUTPUT "${_directory}/output" APPEND
+            DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${_name}.prm")
+        endif()
+      endif()
     endforeach()
   endif()
 endmacro()
