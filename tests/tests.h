@@ -10,10 +10,9 @@
 // checks must be called with the same outcome on every rank (use reduced
 // values).
 
-#include <deal.II/base/mpi.h>
-
 #include <cmath>
 #include <cstdio>
+#include <deal.II/base/mpi.h>
 #include <fstream>
 #include <iomanip>
 #include <string>

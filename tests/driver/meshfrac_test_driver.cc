@@ -57,7 +57,6 @@
 
 #include <boost/property_tree/json_parser.hpp>
 #include <boost/property_tree/ptree.hpp>
-
 #include <cmath>
 #include <cstdio>
 #include <deal.II/base/mpi.h>
@@ -180,10 +179,9 @@ namespace
     std::ifstream            in(prm_file);
     for (std::string line; std::getline(in, line);)
       if (line.compare(0, marker.size(), marker) == 0)
-        checks.push_back(
-          std::regex_replace(line.substr(marker.size()),
-                             std::regex(R"(^\s+|\s+$)"),
-                             ""));
+        checks.push_back(std::regex_replace(line.substr(marker.size()),
+                                            std::regex(R"(^\s+|\s+$)"),
+                                            ""));
     return checks;
   }
 
@@ -226,13 +224,14 @@ namespace
       text = *value;
     try
       {
-        std::size_t used = 0;
+        std::size_t  used = 0;
         const double x    = std::stod(text, &used);
         if (used == text.size())
           return x;
       }
     catch (const std::exception &)
-      {}
+      {
+      }
     return std::nullopt;
   }
 

@@ -86,7 +86,7 @@ namespace
                             const double       exact,
                             const double       lower,
                             const double       upper) {
-      const double error = (computed - exact) / exact;
+      const double error  = (computed - exact) / exact;
       const bool   volume = (what == "material volume");
       const double mm     = volume ? 1e9 : 1e6;
       log << "  " << what << (volume ? " [mm^3]" : " [mm^2]") << ": mesh "

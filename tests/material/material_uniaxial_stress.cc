@@ -77,9 +77,9 @@ main()
       const auto fine   = worst_errors(material, rate, 2000);
       const auto coarse = worst_errors(material, rate, 200);
       log << "strain rate " << rate << ": worst relative error "
-          << two_digits(fine.first) << " (2000 steps), "
-          << std::fixed << std::setprecision(1) << 1e6 * fine.second
-          << std::defaultfloat << std::setprecision(8) << " ppm past eps = 0.01, "
+          << two_digits(fine.first) << " (2000 steps), " << std::fixed
+          << std::setprecision(1) << 1e6 * fine.second << std::defaultfloat
+          << std::setprecision(8) << " ppm past eps = 0.01, "
           << two_digits(coarse.first) << " (200 steps)\n";
       log.check(fine.first < 5e-3, "within 0.5% at 2000 steps");
       log.check(fine.second < 1e-4, "within 1e-4 past the knee");

@@ -27,8 +27,7 @@ main(int argc, char **argv)
         {
           const auto result = meshfrac_test::ObstacleCourse::square_plate(
             16, slenderness, kind, MPI_COMM_WORLD);
-          log << support << ", a/t = " << slenderness
-              << ": w D / (q a^4) = "
+          log << support << ", a/t = " << slenderness << ": w D / (q a^4) = "
               << meshfrac_test::pinned_scientific(result.value, 5)
               << ", ratio to Kirchhoff " << std::fixed << std::setprecision(4)
               << result.value / result.reference << std::defaultfloat

@@ -75,9 +75,9 @@ namespace
                                   geometry.wall_thickness / (expected * p * R) -
                                 1;
         log << "  angle " << degrees << ": hoop strain [microstrain] "
-            << 1e6 * strain
-            << ", relative error " << std::fixed << std::setprecision(5)
-            << relative << std::defaultfloat << std::setprecision(6) << '\n';
+            << 1e6 * strain << ", relative error " << std::fixed
+            << std::setprecision(5) << relative << std::defaultfloat
+            << std::setprecision(6) << '\n';
         error = std::max(error, std::abs(relative));
       }
     log.check(report.relative_residual < 1e-10, "direct solve residual");
