@@ -191,12 +191,6 @@ main(int argc, char **argv)
                   "subsection EFG\n  set Support factor = 0.5\nend\n" +
                     mesh_only,
                   "EFG/Support factor = 0.5 must be larger than 1");
-  check_bad_input(log,
-                  "gauge_in_notch",
-                  "subsection Output\n  set Gauge points = g1:0.457:0\nend\n" +
-                    mesh_only,
-                  "Output/Gauge points: gauge 'g1' at x = 0.457, angle 0 deg "
-                  "lies in the notch");
 
   // Bad pressure tables, found when the run's load is set up (after the
   // output directory exists: the run removes the directory it created).

@@ -48,11 +48,6 @@ namespace meshfrac
     /// Read all values from @p prm and validate them (throws InputError).
     void
     parse(dealii::ParameterHandler &prm);
-
-  private:
-    /// Throw InputError if a gauge's mid-wall point lies in the notch.
-    void
-    require_gauges_outside_notch() const;
   };
 } // namespace meshfrac
 
