@@ -10,13 +10,43 @@
 // checks must be called with the same outcome on every rank (use reduced
 // values).
 
+#include <algorithm>
+#include <cmath>
 #include <deal.II/base/mpi.h>
 #include <fstream>
 #include <iomanip>
+#include <limits>
 #include <string>
 
 namespace meshfrac_test
 {
+  /**
+   * The larger of @p a and @p b, or NaN if either is NaN. std::max(a, b)
+   * returns a when b is NaN (NaN < x is false), so a running maximum would
+   * silently drop a NaN; this one keeps it, and a check "max < bound" then
+   * fails.
+   */
+  inline double
+  nan_max(const double a, const double b)
+  {
+    return std::isnan(a) || std::isnan(b) ?
+             std::numeric_limits<double>::quiet_NaN() :
+             std::max(a, b);
+  }
+
+  /**
+   * The maximum of @p value over the ranks of @p comm, NaN if it is NaN on
+   * any rank (MPI_MAX need not propagate a NaN). Collective.
+   */
+  inline double
+  nan_max_over_ranks(const double value, const MPI_Comm comm)
+  {
+    const bool any_nan =
+      dealii::Utilities::MPI::max(std::isnan(value) ? 1 : 0, comm) == 1;
+    return any_nan ? std::numeric_limits<double>::quiet_NaN() :
+                     dealii::Utilities::MPI::max(value, comm);
+  }
+
   class Log
   {
   public:

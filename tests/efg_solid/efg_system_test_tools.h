@@ -2,7 +2,8 @@
 #define meshfrac_tests_efg_system_test_tools_h
 
 // Helpers of the tests that drive EFGExplicitSystem directly (without
-// Simulation): no load, and setting the coefficients to a field.
+// Simulation): a system with no load, and setting the coefficients to a
+// field.
 
 #include <deal.II/base/point.h>
 #include <deal.II/base/tensor.h>
@@ -27,15 +28,13 @@ namespace meshfrac_test
 
   /**
    * An EFGExplicitSystem on @p tria with the EFG parameters @p efg, the
-   * elastic model (default aluminium), no load, free ends.
+   * material @p material, no load, free ends.
    */
   inline std::unique_ptr<meshfrac::EFGSolid::EFGExplicitSystem>
-  make_elastic_system(
-    const dealii::parallel::distributed::Triangulation<3> &tria,
-    const meshfrac::EFG::EFGParameters                    &efg)
+  make_system(const dealii::parallel::distributed::Triangulation<3> &tria,
+              const meshfrac::EFG::EFGParameters                    &efg,
+              const meshfrac::Material::MaterialParameters          &material)
   {
-    meshfrac::Material::MaterialParameters material;
-    material.model = meshfrac::Material::MaterialParameters::Model::elastic;
     return std::make_unique<meshfrac::EFGSolid::EFGExplicitSystem>(
       tria,
       efg,
@@ -44,6 +43,17 @@ namespace meshfrac_test
       std::make_unique<NoPressure>(),
       false,
       0);
+  }
+
+  /// make_system() with the elastic model (default aluminium).
+  inline std::unique_ptr<meshfrac::EFGSolid::EFGExplicitSystem>
+  make_elastic_system(
+    const dealii::parallel::distributed::Triangulation<3> &tria,
+    const meshfrac::EFG::EFGParameters                    &efg)
+  {
+    meshfrac::Material::MaterialParameters material;
+    material.model = meshfrac::Material::MaterialParameters::Model::elastic;
+    return make_system(tria, efg, material);
   }
 
   /// Set the coefficients of the owned particles to the field @p u.
