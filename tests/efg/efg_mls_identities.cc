@@ -66,20 +66,23 @@ namespace
             double dense_sum = 0;
             for (unsigned int i = 0; i < values.n_particles(); ++i)
               dense_sum += values.shape_value(i, q);
-            worst[0] = std::max(
-              {worst[0], std::abs(sum_n - 1), std::abs(dense_sum - 1)});
+            // NaN-propagating maxima: a NaN fails the checks.
+            using meshfrac_test::nan_max;
+            worst[0] =
+              nan_max(worst[0],
+                      nan_max(std::abs(sum_n - 1), std::abs(dense_sum - 1)));
             worst[1] =
-              std::max(worst[1], (sum_nx - values.quadrature_point(q)).norm());
-            worst[2] = std::max(worst[2], radius * sum_grad.norm());
+              nan_max(worst[1], (sum_nx - values.quadrature_point(q)).norm());
+            worst[2] = nan_max(worst[2], radius * sum_grad.norm());
             worst[3] =
-              std::max(worst[3],
-                       radius *
-                         (sum_x_grad - unit_symmetric_tensor<3>()).norm() /
-                         length);
+              nan_max(worst[3],
+                      radius *
+                        (sum_x_grad - unit_symmetric_tensor<3>()).norm() /
+                        length);
           }
       }
     for (double &w : worst)
-      w = Utilities::MPI::max(w, MPI_COMM_WORLD);
+      w = meshfrac_test::nan_max_over_ranks(w, MPI_COMM_WORLD);
     return worst;
   }
 

@@ -84,8 +84,8 @@ namespace
     const double       nominal = E * delta / L;
     const Tensor<1, 3> n({1., 0., 0.});
     return {(u[1][0] - u[0][0]) / delta,
-            std::max((solver.stress(grad_u[2]) * n).norm(),
-                     (solver.stress(grad_u[3]) * n).norm()) /
+            meshfrac_test::nan_max((solver.stress(grad_u[2]) * n).norm(),
+                                   (solver.stress(grad_u[3]) * n).norm()) /
               nominal,
             report.n_unseen_particles};
   }

@@ -42,7 +42,8 @@ namespace
     return x.norm();
   }
 
-  /// Largest |a - b| over two arrays (infinite if the sizes differ).
+  /// Largest |a - b| over two arrays (infinite if the sizes differ, NaN if
+  /// any difference is NaN).
   template <typename T>
   double
   largest_difference(const std::vector<T> &a, const std::vector<T> &b)
@@ -51,7 +52,7 @@ namespace
       return std::numeric_limits<double>::infinity();
     double difference = 0;
     for (std::size_t i = 0; i < a.size(); ++i)
-      difference = std::max(difference, magnitude(a[i] - b[i]));
+      difference = meshfrac_test::nan_max(difference, magnitude(a[i] - b[i]));
     return difference;
   }
 } // namespace
@@ -101,10 +102,10 @@ main(int argc, char **argv)
     updated.entry_local == full.entry_local && updated.status == full.status;
   double scale = 0;
   for (const auto &g : full.gradients)
-    scale = std::max(scale, g.norm());
-  const double value_difference =
-    Utilities::MPI::max(largest_difference(updated.values, full.values), comm);
-  const double gradient_difference = Utilities::MPI::max(
+    scale = meshfrac_test::nan_max(scale, g.norm());
+  const double value_difference = meshfrac_test::nan_max_over_ranks(
+    largest_difference(updated.values, full.values), comm);
+  const double gradient_difference = meshfrac_test::nan_max_over_ranks(
     largest_difference(updated.gradients, full.gradients) / scale, comm);
 
   // Cells within reach of the facet: 0.3 (largest enlarged support) plus a
@@ -125,9 +126,11 @@ main(int argc, char **argv)
       }
   n_cells        = Utilities::MPI::sum(n_cells, comm);
   cells_in_reach = Utilities::MPI::sum(cells_in_reach, comm);
+  // The entries over all ranks before and after (compared, not subtracted:
+  // unsigned counts would wrap if the facet added entries).
   const bool facet_matters =
-    Utilities::MPI::sum<unsigned long long>(entries_before - full.n_entries(),
-                                            comm) > 0;
+    Utilities::MPI::sum<unsigned long long>(full.n_entries(), comm) <
+    Utilities::MPI::sum<unsigned long long>(entries_before, comm);
 
   log << "cells " << n_cells << ", groups rebuilt by update() " << rebuilt
       << ", cells within reach of the facet " << cells_in_reach << '\n'
