@@ -21,14 +21,31 @@
 //   sigma_c (1.533 and 1.787 us), widened by 1% for the ringing (measured:
 //   1.633, 1.597 and 1.551 us from the 2 mm to the 0.5 mm mesh).
 // - fragments: the ring breaks into several pieces, and their count at the
-//   end time lies within 8 .. 12. The lower bound is physical: a fragment
-//   longer than 2 R sigma_c / (rho c v0) = 16 mm re-loads to sigma_c before
-//   the release waves from its ends meet, so it breaks again (at most 8
-//   fragments of the 127 mm circumference are that long). The upper bound
-//   is the refinement study's largest count (doc/fracture.md: 11, 12 and 9
-//   fragments from the coarsest to the finest mesh). The count has
-//   settled: it is the same over the last 2 us of the run (measured:
-//   unchanged from 3.05 us to 6 us).
+//   end time lies within 8 .. 2 N_G. The lower bound is physical: a
+//   fragment longer than 2 R sigma_c / (rho c v0) = 16 mm re-loads to
+//   sigma_c before the release waves from its ends meet, so it breaks again
+//   (at most 8 fragments of the 127 mm circumference are that long). The
+//   upper bound is Grady's (1988) energy-balance estimate of the fragment
+//   size of a brittle expanding ring, s = (sqrt(24) K / (rho c epsdot))^(2/3)
+//   (a 1D ring at the uniform hoop strain rate epsdot, fragments formed at
+//   once, the kinetic energy of a fragment relative to its centre of mass
+//   spent on the fracture energy G = K^2 / E of its crack), with
+//   N_G = 2 pi R / s fragments. The stress criterion has no fracture energy
+//   of its own; a row of points of spacing w that fails abruptly at sigma_c
+//   releases sigma_c^2 / (2 E) per unit volume over the band, G =
+//   sigma_c^2 w / (2 E) (the crack band of Bazant and Oh, 1983), so
+//   K = sigma_c sqrt(w / 2). Inputs: sigma_c = 825 MPa, w = 2 mm (Cell
+//   size), rho c = 1.37e7 kg/(m^2 s), epsdot = v0 / R = 7424 1/s (the
+//   initial rate, the largest: it gives the most fragments): s = 11.6 mm,
+//   N_G = 10.9. Grady's estimate is a mean, not a bound, so the bound
+//   allows a factor 2 on it (for its accuracy of a factor of order 2 and
+//   for a crack band narrower than w: w / 2 gives 1.26 N_G): at most 21
+//   fragments. It would catch a ring that fragments without the shielding
+//   of the release waves, where every flaw along the circumference breaks
+//   (about 32 of them, one per 4 mm). Measured: 11 (the refinement study of
+//   doc/fracture.md: 11, 12 and 9 from the coarsest to the finest mesh).
+//   The count has settled: it is the same over the last 2 us of the run
+//   (measured: unchanged from 3.05 us to 6 us).
 // - energy balance after fracture: the largest energy error (kinetic +
 //   internal - external, over the peak energy) over the whole run stays
 //   below 1e-3. A deactivated point releases its elastic energy into the
@@ -129,11 +146,19 @@ main(int argc, char **argv)
   unsigned int       settled_since = time.size() - 1;
   while (settled_since > 0 && fragments[settled_since - 1] == count)
     --settled_since;
+  // Grady's (1988) estimate with the crack-band fracture energy (above).
+  const double band_width = 2e-3;
+  const double K          = sigma_c * std::sqrt(band_width / 2);
+  const double grady_size =
+    std::pow(std::sqrt(24.) * K / (rho * c * v0 / R), 2. / 3.);
+  const double grady_count = 2 * M_PI * R / grady_size;
   log << "fragments at " << time.back() * 1e6 << " us: " << count
-      << ", the same since " << time[settled_since] * 1e6 << " us\n";
-  log.check(count >= 8 && count <= 12,
-            "fragment count within 8 (re-loading bound) .. 12 (refinement "
-            "study)");
+      << ", the same since " << time[settled_since] * 1e6
+      << " us; Grady's fragment size [mm] " << grady_size * 1e3
+      << ", count N_G " << grady_count << '\n';
+  log.check(count >= 8 && count <= 2 * grady_count,
+            "fragment count within 8 (re-loading bound) .. 2 N_G (Grady's "
+            "estimate)");
   log.check(time.back() - time[settled_since] >= 2e-6,
             "fragment count settled over the last 2 us");
 
