@@ -90,15 +90,18 @@ main(int argc, char **argv)
       const Tensor<1, 3> e_r({0., points[k][1] / r, points[k][2] / r});
       const Tensor<1, 3> e_theta({0., -points[k][2] / r, points[k][1] / r});
       const auto         sigma = solver.stress(grad_u[k]);
-      u_error    = std::max(u_error, std::abs(u[k] * e_r - u_exact) / u_exact);
-      hoop_error = std::max(hoop_error,
-                            std::abs(e_theta * (sigma * e_theta) - hoop_exact) /
-                              hoop_exact);
-      axial      = std::max(axial, std::abs(sigma[0][0]) / hoop_exact);
+      // NaN-propagating maxima: a NaN fails the checks.
+      u_error =
+        meshfrac_test::nan_max(u_error,
+                               std::abs(u[k] * e_r - u_exact) / u_exact);
+      hoop_error = meshfrac_test::nan_max(
+        hoop_error,
+        std::abs(e_theta * (sigma * e_theta) - hoop_exact) / hoop_exact);
+      axial = meshfrac_test::nan_max(axial, std::abs(sigma[0][0]) / hoop_exact);
     }
   const auto n_points = points.size();
-  log << "mid-wall points: " << n_points << ", exact u_r " << u_exact
-      << " m, hoop stress " << hoop_exact << " Pa\n"
+  log << "mid-wall points: " << n_points << ", exact u_r [um] " << u_exact * 1e6
+      << ", hoop stress [MPa] " << hoop_exact * 1e-6 << '\n'
       << std::setprecision(2) << "largest relative errors: u_r " << u_error
       << ", hoop stress " << hoop_error << "; largest |sigma_x| / hoop stress "
       << axial << std::setprecision(8) << '\n';

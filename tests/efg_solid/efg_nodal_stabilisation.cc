@@ -12,9 +12,12 @@
 //   treated with the finite-strain kinematics);
 // - pure bending u_x = -k x (z - c/2), u_z = k x^2 / 2: the linear MLS
 //   basis does not reproduce it, and one point per particle integrates it
-//   with an O(h^2) error: the stabilised nodal energy error falls like h^2
-//   (ratio below 0.35 on halving h, 0.25 expected), and so does the energy
-//   the stabilisation adds (z_J = O(k h^2): alpha h^2 / c^2 relative).
+//   with an O(h^2) error: the magnitude of the stabilised nodal energy
+//   error falls like h^2 (ratio of the magnitudes below 0.35 on halving h,
+//   0.25 expected), and so does the energy the stabilisation adds
+//   (z_J = O(k h^2): alpha h^2 / c^2 relative). The ratios are of
+//   magnitudes, so an error that changes sign and grows fails; a NaN
+//   fails every comparison.
 //   The Gauss-point values are printed for comparison.
 // The stabilisation runs over the default 12 nearest particles of each
 // support (EFG/Stabilisation neighbours) and over the whole support: both
@@ -129,18 +132,21 @@ main(int argc, char **argv)
       error.push_back(W[2] - 1);
       error_whole.push_back(W[3] - 1);
     }
+  // Ratios of magnitudes: |e(h/2)| / |e(h)|.
+  const auto ratio = [](const std::vector<double> &e) {
+    return std::abs(e[1]) / std::abs(e[0]);
+  };
   log << "stabilised nodal bending energy error: " << error[0] << ", "
-      << error[1] << " (ratio " << error[1] / error[0] << ")\n";
-  log.check(error[1] / error[0] < 0.35,
+      << error[1] << " (ratio of magnitudes " << ratio(error) << ")\n";
+  log.check(ratio(error) < 0.35,
             "the stabilised nodal bending energy converges like h^2");
   log << "the same, stabilisation over the whole support: " << error_whole[0]
-      << ", " << error_whole[1] << " (ratio " << error_whole[1] / error_whole[0]
-      << ")\n";
-  log.check(error_whole[1] / error_whole[0] < 0.35,
-            "over the whole support too");
+      << ", " << error_whole[1] << " (ratio of magnitudes "
+      << ratio(error_whole) << ")\n";
+  log.check(ratio(error_whole) < 0.35, "over the whole support too");
   log << "stabilisation energy in bending / W_exact: " << added[0] << ", "
-      << added[1] << " (ratio " << added[1] / added[0] << ")\n";
-  log.check(added[1] / added[0] < 0.35,
+      << added[1] << " (ratio of magnitudes " << ratio(added) << ")\n";
+  log.check(ratio(added) < 0.35,
             "the stabilisation energy of a bending field falls like h^2");
   return log.status();
 }

@@ -105,12 +105,14 @@ main(int argc, char **argv)
   double error = 0, difference = 0;
   for (unsigned int k = 0; k < direct.strains.size(); ++k)
     {
-      error      = std::max(error, std::abs(direct.strains[k] / lame - 1));
-      difference = std::max(difference,
-                            std::abs(cg.strains[k] - direct.strains[k]) / lame);
+      error =
+        meshfrac_test::nan_max(error, std::abs(direct.strains[k] / lame - 1));
+      difference = meshfrac_test::nan_max(
+        difference, std::abs(cg.strains[k] - direct.strains[k]) / lame);
     }
-  log << "Lame hoop strain at mid-wall " << lame << std::setprecision(2)
-      << "; largest relative error of the gauges " << error << '\n'
+  log << "Lame hoop strain at mid-wall [microstrain] " << lame * 1e6
+      << std::setprecision(2) << "; largest relative error of the gauges "
+      << error << '\n'
       << "direct solver: " << direct.iterations
       << " iteration; CG + ML: fewer than 300 iterations: "
       << (cg.iterations < 300 ? "yes" : "no") << std::setprecision(8) << '\n';

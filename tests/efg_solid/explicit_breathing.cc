@@ -119,7 +119,7 @@ main(int argc, char **argv)
       unsigned int n = 0;
       for (unsigned int i = 0; i < t.size(); ++i)
         {
-          peak = std::max(peak, strain[i]);
+          peak = meshfrac_test::nan_max(peak, strain[i]);
           if (t[i] <= 3 * period)
             {
               sum += strain[i];
@@ -144,10 +144,10 @@ main(int argc, char **argv)
       double worst = 0, max_external = 0;
       for (unsigned int i = 0; i < statistics[0].size(); ++i)
         {
-          worst        = std::max(worst,
-                           std::abs(statistics[3][i] + statistics[4][i] -
-                                    statistics[6][i]));
-          max_external = std::max(max_external, statistics[6][i]);
+          worst = meshfrac_test::nan_max(
+            worst,
+            std::abs(statistics[3][i] + statistics[4][i] - statistics[6][i]));
+          max_external = meshfrac_test::nan_max(max_external, statistics[6][i]);
         }
 
       log << std::setprecision(3) << "closed-form frequency " << f / 1e3
@@ -155,8 +155,9 @@ main(int argc, char **argv)
           << crossings.size() - 1 << " periods: relative error "
           << std::setprecision(1) << std::fixed << 100 * frequency_error
           << "%\n"
-          << std::defaultfloat << std::setprecision(3) << "peak hoop strain "
-          << peak << ", 2 (1 - nu^2) p R / (E h) = " << peak_expected
+          << std::defaultfloat << std::setprecision(3)
+          << "peak hoop strain [microstrain] " << peak * 1e6
+          << ", 2 (1 - nu^2) p R / (E h) = " << peak_expected * 1e6
           << ", ratio " << peak / peak_expected << '\n'
           << "energy balance error / peak external work < 0.1%: "
           << (worst / max_external < 1e-3 ? "yes" : "no") << '\n';

@@ -66,8 +66,8 @@ main(int argc, char **argv)
     double difference = 0, scale = 0;
     for (unsigned int i = 0; i < std::min(a.size(), b.size()); ++i)
       {
-        difference = std::max(difference, std::abs(a[i] - b[i]));
-        scale      = std::max(scale, std::abs(a[i]));
+        difference = meshfrac_test::nan_max(difference, std::abs(a[i] - b[i]));
+        scale      = meshfrac_test::nan_max(scale, std::abs(a[i]));
       }
     return a.size() == b.size() && scale > 0 ? difference / scale : 1.;
   };
@@ -78,7 +78,7 @@ main(int argc, char **argv)
   const double strain_scale = p0 * R / (69e9 * h);
   double       peak_strain  = 0;
   for (const double strain : gauges_b[1])
-    peak_strain = std::max(peak_strain, strain);
+    peak_strain = meshfrac_test::nan_max(peak_strain, strain);
 
   log << "rows: " << statistics_a[0].size() << " and " << statistics_b[0].size()
       << '\n';

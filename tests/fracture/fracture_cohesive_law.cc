@@ -52,8 +52,8 @@ main(int argc, char **argv)
              BondNetwork::BrokenBond{1, 0, false}},
             {{area, c}, {area, c}},
             positions);
-  log << "delta_c [m]: " << std::scientific << std::setprecision(6)
-      << bonds.critical_opening() << '\n';
+  log << "delta_c [um]: " << std::fixed << std::setprecision(6)
+      << bonds.critical_opening() * 1e6 << '\n';
   log.check(std::abs(bonds.critical_opening() / delta_c - 1) < 1e-14,
             "delta_c = 2 G_c / sigma_c");
 
@@ -84,7 +84,7 @@ main(int argc, char **argv)
   for (const double s : path)
     {
       delta     = s * delta_c;
-      delta_max = std::max(delta_max, delta);
+      delta_max = meshfrac_test::nan_max(delta_max, delta);
       std::vector<Tensor<1, 3>> force(2);
       bonds.add_forces(positions, force);
       opposite = opposite && (force[0] + force[1]).norm() <=
@@ -95,8 +95,10 @@ main(int argc, char **argv)
                                 0. :
                                 area * sigma_c * (1 - delta_max / delta_c) *
                                   std::min(delta / delta_max, 1.);
+      // NaN-propagating maxima: a NaN fails the checks.
       force_error =
-        std::max(force_error, std::abs(pull - expected) / (area * sigma_c));
+        meshfrac_test::nan_max(force_error,
+                               std::abs(pull - expected) / (area * sigma_c));
       work += 0.5 * (pull + previous_force) * c * (delta - previous_delta);
       previous_force                   = pull;
       previous_delta                   = delta;
@@ -105,13 +107,13 @@ main(int argc, char **argv)
                                            area * c * G_c :
                                            0.5 * area * c * sigma_c * delta_max;
       energy_error =
-        std::max(energy_error,
-                 std::abs(dissipated - expected_dissipated) / (area * c * G_c));
-      balance_error =
-        std::max(balance_error,
-                 std::abs(work - 0.5 * pull * c * std::max(delta, 0.) -
-                          dissipated) /
-                   (area * c * G_c));
+        meshfrac_test::nan_max(energy_error,
+                               std::abs(dissipated - expected_dissipated) /
+                                 (area * c * G_c));
+      balance_error = meshfrac_test::nan_max(
+        balance_error,
+        std::abs(work - 0.5 * pull * c * std::max(delta, 0.) - dissipated) /
+          (area * c * G_c));
     }
   log.check(opposite, "equal and opposite forces on the two ends");
   log.check(force_error < 1e-9, "traction of the linear softening law");

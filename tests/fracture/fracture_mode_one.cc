@@ -8,9 +8,7 @@
 //   one particle spacing (0.5 mm) of the symmetry line, and the facet
 //   normals are within 30 degrees of the load axis y;
 // - determinism: a second identical run breaks exactly the same number of
-//   bonds; (printed, not yet asserted: the normal stress at the points next
-//   to the grown crack's faces, which should be small against the remote
-//   traction and is not);
+//   bonds;
 // - the same problem rotated by 30 degrees about the oblique axis (1, 2, 3):
 //   the bond network is the same (exactly: bonds are rotation invariant);
 //   the crack grows as far (within one spacing) along the rotated line
@@ -18,6 +16,12 @@
 //   many bonds within 10%: the crack front advances by whole facets of
 //   about 8 bonds each (5% of the count), and round-off of the rotation
 //   may decide which of two equally loaded points fails first.
+//
+// The traction on the grown crack's faces is neither asserted nor printed:
+// at 12 us the crack has just run and its faces ring with the waves of the
+// growth (doc/fracture.md), so no bound on it would follow from the physics
+// at this instant; fracture_traction_free asserts the faces of a stationary
+// crack.
 //
 // Same output on 1 and 2 ranks: the facets are gathered and sorted by
 // position, bond breaking is geometric.
@@ -46,13 +50,14 @@ main(int argc, char **argv)
     double deviation = 0, tip = setup.crack_length, tilt = 0;
     for (unsigned int f = 0; f < result.centres.size(); ++f)
       {
+        // NaN-propagating maxima: a NaN fails the checks.
+        using meshfrac_test::nan_max;
         deviation =
-          std::max(deviation,
-                   std::abs(result.centres[f][1] - 0.5 * setup.height));
-        tip = std::max(tip, result.centres[f][0]);
-        tilt =
-          std::max(tilt,
-                   std::acos(std::min(1., std::abs(result.normals[f][1]))));
+          nan_max(deviation,
+                  std::abs(result.centres[f][1] - 0.5 * setup.height));
+        tip  = nan_max(tip, result.centres[f][0]);
+        tilt = nan_max(tilt,
+                       std::acos(std::min(1., std::abs(result.normals[f][1]))));
       }
     if (!name.empty())
       log << name << ": " << result.bonds << " bonds, " << result.broken_bonds
@@ -73,13 +78,6 @@ main(int argc, char **argv)
   log.check(growth >= 4, "crack grows by at least 4 spacings");
   log.check(deviation <= 1, "path within one spacing of the line");
   log.check(tilt < M_PI / 6, "facets normal to the load");
-  // Not asserted (doc/fracture.md): at 12 us the grown crack has just run
-  // and its faces ring, 2.6 x the remote traction at this instant;
-  // fracture_traction_free asserts the faces of a stationary crack.
-  log << "points next to the grown crack's faces: " << reference.n_face_points
-      << ", their mean |sigma_nn| / remote traction (not asserted): "
-      << std::setprecision(1)
-      << reference.face_normal_stress / reference.remote_traction << '\n';
 
   const auto again = meshfrac_test::run_edge_cracked_plate(setup, z, 0);
   log.check(again.broken_bonds == reference.broken_bonds &&

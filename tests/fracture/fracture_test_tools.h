@@ -10,6 +10,8 @@
 // row of cells, between two rows of particles. The whole problem can be rotated
 // in space.
 
+#include "tests.h"
+
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/tensor.h>
 #include <deal.II/distributed/tria.h>
@@ -59,12 +61,6 @@ namespace meshfrac_test
     /// Facet centres and normals rotated back to the plate frame.
     std::vector<Point<3>>     centres;
     std::vector<Tensor<1, 3>> normals;
-    /// Active points within half a spacing of a facet plane, inside its
-    /// disc, behind the crack tip: mean |sigma_nn| and their number.
-    double       face_normal_stress = 0;
-    unsigned int n_face_points      = 0;
-    /// The remote traction at the end time.
-    double remote_traction = 0;
   };
 
   /**
@@ -244,45 +240,6 @@ namespace meshfrac_test
         });
     }
 
-    /**
-     * The active points next to the faces of the facets that lie (in the
-     * plate's frame) behind x = @p x_max: within half a particle spacing
-     * of a facet's plane and inside its disc. Their mean |sigma_nn| (n the
-     * current normal of the facet) and their number, over all ranks.
-     * Collective.
-     */
-    std::pair<double, unsigned int>
-    face_normal_stress(const double x_max) const
-    {
-      double       sum = 0;
-      unsigned int n   = 0;
-      for (unsigned int q = 0; q < system->n_local_points(); ++q)
-        if (system->is_active(q))
-          for (const auto &facet : fracture->facets())
-            {
-              const Tensor<1, 3> d = system->reference_point(q) - facet.centre;
-              const double       normal_distance = std::abs(d * facet.normal);
-              const double       in_plane =
-                (d - (d * facet.normal) * facet.normal).norm();
-              if (normal_distance < 0.5 * setup.spacing() &&
-                  in_plane < facet.radius &&
-                  rotate_back(facet.centre)[0] < x_max)
-                {
-                  Tensor<1, 3> n_current =
-                    transpose(invert(system->deformation_gradient(q))) *
-                    facet.normal;
-                  n_current /= n_current.norm();
-                  sum += std::abs(n_current *
-                                  (system->cauchy_stress(q) * n_current));
-                  ++n;
-                  break;
-                }
-            }
-      sum = Utilities::MPI::sum(sum, MPI_COMM_WORLD);
-      n   = Utilities::MPI::sum(n, MPI_COMM_WORLD);
-      return {n > 0 ? sum / n : 0., n};
-    }
-
     const PlateSetup                                       setup;
     const Tensor<2, 3>                                     rotation;
     parallel::distributed::Triangulation<3>                tria;
@@ -345,14 +302,8 @@ namespace meshfrac_test
       {
         result.centres.emplace_back(plate.rotate_back(facet.centre));
         result.normals.push_back(transpose(plate.rotation) * facet.normal);
-        tip = std::max(tip, result.centres.back()[0]);
+        tip = nan_max(tip, result.centres.back()[0]);
       }
-
-    // Normal stress next to the faces of the grown crack, behind its tip.
-    std::tie(result.face_normal_stress, result.n_face_points) =
-      plate.face_normal_stress(tip - 2 * setup.spacing());
-    result.remote_traction =
-      setup.traction * std::min(1., setup.end_time / setup.ramp_time);
     return result;
   }
 } // namespace meshfrac_test

@@ -82,7 +82,8 @@ main(int argc, char **argv)
       for (const auto &segment : tips.cracks().segments())
         {
           const dealii::Tensor<1, 3> d = segment.b - segment.a;
-          tilt = std::max(tilt, std::asin(std::abs(d[1]) / d.norm()));
+          tilt =
+            meshfrac_test::nan_max(tilt, std::asin(std::abs(d[1]) / d.norm()));
         }
       log << std::fixed << std::setprecision(2) << "a = " << a * 1e3
           << " mm: expected onset " << sigma_c / 1e6 << " MPa, measured "

@@ -16,16 +16,20 @@
 // The critical stress is 100 x yield: no crack grows. Measured at the
 // active points within h / 2 of the crack's plane (the Gauss point rows
 // 0.29 h from it on both sides) with 0 < x < a - 2 h (away from the tip's
-// singular field): the normal stress sigma_yy averaged over time, over the
-// held load (8 to 16 us, 33 samples: the faces ring with the waves that
-// the loading and the cut send through the plate, and the mean over time
-// removes that ringing), its magnitude averaged over the points, over the
-// remote traction. In the exact solution sigma_yy vanishes on the faces
+// singular field): the magnitude |sigma_yy| of every sample, averaged over
+// the held load (8 to 16 us, 33 samples) and over the points, over the
+// remote traction. The magnitude is taken per sample, so that stresses of
+// opposite sign (the faces ring with the waves that the loading and the cut
+// send through the plate) cannot cancel: the ringing counts against the
+// bound (the boundary condition holds at every instant). Observed: 0.062
+// (cut), 0.045 (exact cut), 0.983 (no crack); the mean over time before the
+// magnitude gave 0.061, 0.045, 0.983: the ringing is small next to the
+// discretisation error. In the exact solution sigma_yy vanishes on the faces
 // and grows away from them only slowly (like sigma (d / a)^3 at a distance
 // d from the faces of a crack in a large plate: 2e-5 sigma here). Checks:
 //
 // - without a crack these points carry the remote traction (within 10%:
-//   the held load, averaged over time; the measure sees the load);
+//   the held load; the measure sees the load);
 // - the faces of the cut crack are traction free: below 10% of the remote
 //   traction;
 // - as free as those of the exact cut (the visibility obstacle) at this
@@ -48,9 +52,10 @@ namespace
 
   /**
    * Run @p plate and return the mean over the points next to the crack's
-   * plane (see above) of |sigma_yy averaged over the samples from
-   * @p first_sample on|, over @p traction; call @p at_step(time) after
-   * every step (before its sample). Collective.
+   * plane (see above) and over the samples from @p first_sample on of
+   * |sigma_yy| (the magnitude of every sample, so that stresses of
+   * opposite signs cannot cancel), over @p traction; call @p at_step(time)
+   * after every step (before its sample). Collective.
    */
   double
   face_normal_stress(meshfrac_test::Plate              &plate,
@@ -75,14 +80,14 @@ namespace
           if (plate.system->is_active(q) &&
               std::abs(x[1] - 0.5 * setup.height) < 0.5 * h && x[0] > 0 &&
               x[0] < setup.crack_length - 2 * h)
-            sums[q] += plate.system->cauchy_stress(q)[1][1];
+            sums[q] += std::abs(plate.system->cauchy_stress(q)[1][1]);
         }
       ++n_samples;
       next_sample += 0.25e-6;
     });
     double mean = 0;
     for (const auto &[q, sum] : sums)
-      mean += std::abs(sum / n_samples);
+      mean += sum / n_samples;
     const double n_points =
       Utilities::MPI::sum(static_cast<double>(sums.size()), MPI_COMM_WORLD);
     return Utilities::MPI::sum(mean, MPI_COMM_WORLD) / n_points / traction;
@@ -131,8 +136,8 @@ main(int argc, char **argv)
   const double uncut = face_normal_stress(uncut_plate, hold, setup.traction);
 
   log << "facets cut in: " << n_cut << " of " << crack.size() << '\n'
-      << "mean |time-averaged sigma_nn| at the points next to the crack's "
-         "plane / remote traction: cut crack "
+      << "mean over the held load of |sigma_nn| at the points next to the "
+         "crack's plane / remote traction: cut crack "
       << cut << ", exact cut (visibility obstacle) " << reference
       << ", no crack " << uncut << '\n';
   log.check(std::abs(uncut - 1) < 0.1,
