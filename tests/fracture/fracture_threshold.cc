@@ -26,17 +26,35 @@
 //   as with the stress criterion;
 // - Zhou viscoplastic at p = 20 MPa ramped the same way (hoop stress
 //   444 MPa, beyond yield) with a critical stress out of reach (100 x
-//   yield): with the critical plastic strain at 1 / 0.9 of the largest
-//   plastic strain of the section's points (summary.json's
+//   yield), against the plastic strain eps_ref of the quasi-static section
+//   computed here: the stresses are statically determined (sigma_theta =
+//   p a / h, sigma_r = -p / 2 through-wall means, sigma_z = (sigma_theta +
+//   sigma_r) / 2 of plastic flow at fixed ends), so sigmabar =
+//   (sqrt(3) / 2) (p a / h + p / 2) = 393 MPa at 20 MPa follows the
+//   pressure history, and the Zhou law epsbar_dot = epsdot0 (sigmabar /
+//   g(epsbar, T))^m with adiabatic heating (Taylor-Quinney 0.9) integrates
+//   to eps_ref = 0.029 at the end of the run (forward Euler, 1 ns steps;
+//   0.020 at the end of the ramp). The plastic strain is 14 times as
+//   sensitive as the stress (1 / N, N = 0.07; 0.016 and 0.051 at -4% and
+//   +4% stress), and the section's stress is the wall mean only to the Lame
+//   gradient (+-2%) and the dynamic residue (2%), so the bounds are a
+//   factor 2 (+-5% in stress): with the critical plastic strain at 2 eps_ref
+//   no bond breaks, at eps_ref / 2 bonds break, and the largest plastic
+//   strain of the section's points (summary.json's
 //   peak_equivalent_plastic_strain at the end; the plastic strain of a
-//   point never decreases, so that is its largest over time) no bond
-//   breaks, at 1 / 1.1 of it bonds break.
+//   point never decreases, so that is its largest over time) lies between
+//   them (measured 0.0195 = 0.67 eps_ref: 2.7% less stress than the wall
+//   mean). That catches a plastic strain off by more than a factor 2 (the
+//   elastic strain 0.006 read instead, strains in percent, a flow rule
+//   without hardening or rate).
 
 #include "explicit_test_tools.h"
 #include "tests.h"
 
 #include <cmath>
 #include <deal.II/base/mpi.h>
+#include <meshfrac/material/flow_stress.h>
+#include <meshfrac/material/material_parameters.h>
 
 int
 main(int argc, char **argv)
@@ -63,8 +81,7 @@ main(int argc, char **argv)
     meshfrac_test::run_meshfrac(
       meshfrac_test::tube_section_input(
         pressure, material, 4.5 * period, "fixed ends", 4 * period) +
-      "subsection Fracture\n  set Propagation = stress\n" + fracture +
-      "end\n" +
+      "subsection Fracture\n  set Propagation = stress\n" + fracture + "end\n" +
       "subsection Solver\n  set Method = " + method + "\nend\n");
     const auto statistics = meshfrac_test::read_csv("result/statistics.csv");
     return statistics[7].back();
@@ -111,20 +128,39 @@ main(int argc, char **argv)
                           entry("Critical plastic strain", critical_strain),
                         "EFG");
   };
+  // eps_ref: the Zhou law under the statically determined equivalent
+  // stress of the quasi-static section (see above).
+  const meshfrac::Material::MaterialParameters zhou;
+  const meshfrac::Material::FlowStress         g(zhou);
+  double eps_ref = 0, temperature = zhou.initial_temperature;
+  for (double t = 0, dt = 1e-9; t < 4.5 * period; t += dt)
+    {
+      const double pressure  = p_plastic * std::min(t / (4 * period), 1.);
+      const double sigmabar  = std::sqrt(3.) / 2 * pressure * (a / h + 0.5);
+      const double increment = zhou.reference_strain_rate *
+                               std::pow(sigmabar / g(eps_ref, temperature),
+                                        zhou.rate_sensitivity_exponent) *
+                               dt;
+      eps_ref += increment;
+      temperature += zhou.taylor_quinney_coefficient * sigmabar * increment /
+                     (zhou.density * zhou.specific_heat);
+    }
+
   const double none = plastic_bonds(1);
   const double peak =
     meshfrac_test::summary_entry("peak_equivalent_plastic_strain");
   log << "Zhou at " << p_plastic / 1e6
       << " MPa: hoop stress p a / h [MPa]: " << p_plastic * a / h / 1e6
-      << ", largest plastic strain: " << std::setprecision(6) << peak
-      << std::setprecision(4) << '\n';
-  log.check(none == 0 && peak > 1e-3 && peak < 1,
-            "the section yields, nothing breaks with an unreachable "
-            "critical plastic strain");
-  const double strain_below = plastic_bonds(peak / 0.9);
-  log << "broken bonds with the critical plastic strain at 1 / 0.9 of it: "
+      << ", quasi-static plastic strain eps_ref [%]: " << 100 * eps_ref
+      << ", largest plastic strain of the section / eps_ref: "
+      << std::setprecision(2) << peak / eps_ref << std::setprecision(4) << '\n';
+  log.check(none == 0 && peak > eps_ref / 2 && peak < 2 * eps_ref,
+            "the section yields as the quasi-static section does (factor "
+            "2), nothing breaks with an unreachable critical plastic strain");
+  const double strain_below = plastic_bonds(2 * eps_ref);
+  log << "broken bonds with the critical plastic strain at 2 eps_ref: "
       << strain_below << '\n';
   log.check(strain_below == 0, "nothing breaks below the plastic threshold");
-  log.check(plastic_bonds(peak / 1.1) > 0, "bonds break at 1 / 1.1 of it");
+  log.check(plastic_bonds(eps_ref / 2) > 0, "bonds break at eps_ref / 2");
   return log.status();
 }
