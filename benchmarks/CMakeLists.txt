@@ -15,3 +15,12 @@ target_link_libraries(meshfrac-benchmark-shell-obstacle-course meshfrac_library)
 target_include_directories(meshfrac-benchmark-shell-obstacle-course PRIVATE
   ${CMAKE_SOURCE_DIR}/tests/shell)
 deal_ii_setup_target(meshfrac-benchmark-shell-obstacle-course)
+
+# Mesh objectivity of the crack-tip model (doc/fracture.md, "Crack tips"):
+# the runs are the tests' (tests/fracture/fracture_test_tools.h).
+add_executable(meshfrac-benchmark-crack-tip-objectivity
+  ${CMAKE_CURRENT_SOURCE_DIR}/crack_tip_objectivity/crack_tip_objectivity.cc)
+target_link_libraries(meshfrac-benchmark-crack-tip-objectivity meshfrac_library)
+target_include_directories(meshfrac-benchmark-crack-tip-objectivity PRIVATE
+  ${CMAKE_SOURCE_DIR}/tests/fracture ${CMAKE_SOURCE_DIR}/tests)
+deal_ii_setup_target(meshfrac-benchmark-crack-tip-objectivity)

@@ -306,6 +306,173 @@ namespace meshfrac_test
       }
     return result;
   }
+
+
+  /**
+   * The plate of the crack-tip tests: 20 x 40.5 x 1 mm, particle spacing
+   * 0.5 mm / @p refinement (40 r x (80 r + 1) x 2 r cells: an odd number of
+   * rows, so that the crack line y = H / 2 runs between two particle rows).
+   */
+  inline PlateSetup
+  crack_tip_plate(const unsigned int refinement)
+  {
+    PlateSetup setup;
+    setup.height  = 0.0405;
+    setup.cells_x = 40 * refinement;
+    setup.cells_y = 80 * refinement + 1;
+    setup.cells_z = 2 * refinement;
+    return setup;
+  }
+
+
+
+  /// The crack-tip model of the tip tests: the defaults, no branching.
+  inline meshfrac::Fracture::FractureParameters
+  crack_tip_model()
+  {
+    meshfrac::Fracture::FractureParameters model;
+    model.propagation =
+      meshfrac::Fracture::FractureParameters::Propagation::crack_tip_opening_angle;
+    model.branching = false;
+    return model;
+  }
+
+
+
+  /// The equivalent toughness K_c of crack_tip_model() [Pa sqrt(m)].
+  inline double
+  crack_tip_toughness()
+  {
+    const auto model = crack_tip_model();
+    meshfrac::Fracture::CrackTipCriterion criterion;
+    criterion.critical_angle = model.critical_opening_angle;
+    criterion.distance       = model.opening_distance;
+    return criterion.equivalent_toughness(
+      meshfrac::Material::MaterialParameters().youngs_modulus);
+  }
+
+
+
+  /// What crack_tip_onset() measures.
+  struct OnsetResult
+  {
+    /// The remote traction at the first advance and its closed form [Pa].
+    double onset = 0, expected = 0;
+    /// The largest angle of a segment to the crack line [rad].
+    double tilt = 0;
+    /// The largest tip speed and the limit [m/s].
+    double largest_speed = 0, maximum_speed = 0;
+    /// Segments grown.
+    unsigned int segments = 0;
+  };
+
+  /**
+   * The onset run of fracture_tip_onset: the centre crack of half-length
+   * @p a in crack_tip_plate(@p refinement), the traction ramped so that
+   * K = sigma sqrt(pi a) sqrt(sec(pi a / W)) reaches K_c at 30 us, run to
+   * 1.25 times that. Collective.
+   */
+  inline OnsetResult
+  crack_tip_onset(const double a, const unsigned int refinement)
+  {
+    PlateSetup   setup = crack_tip_plate(refinement);
+    OnsetResult  result;
+    const double W = setup.width;
+    result.expected =
+      crack_tip_toughness() /
+      (std::sqrt(M_PI * a) * std::sqrt(1 / std::cos(M_PI * a / W)));
+    setup.traction  = 1e9;
+    setup.ramp_time = 30e-6 * setup.traction / result.expected;
+    setup.end_time  = 1.25 * 30e-6;
+    const auto plate =
+      centre_cracked_plate(setup, a, 0.5 * M_PI, crack_tip_model());
+    plate->run([&](const double time) {
+      for (const auto &tip : plate->fracture->crack_tips()->cracks().tips())
+        if (result.onset == 0 && tip.grown > 0)
+          result.onset = setup.traction * time / setup.ramp_time;
+    });
+    const meshfrac::Fracture::CrackTipPropagation &tips =
+      *plate->fracture->crack_tips();
+    for (const auto &segment : tips.cracks().segments())
+      {
+        const Tensor<1, 3> d = segment.b - segment.a;
+        result.tilt =
+          nan_max(result.tilt, std::asin(std::abs(d[1]) / d.norm()));
+      }
+    result.segments      = tips.cracks().segments().size() - 1;
+    result.largest_speed = tips.largest_speed();
+    result.maximum_speed = tips.maximum_speed();
+    return result;
+  }
+
+
+
+  /// What crack_tip_kink() measures, per tip.
+  struct KinkResult
+  {
+    /// Segments grown (the kink needs at least two).
+    unsigned int segments = 0;
+    /// The turn of the first segment from the crack, and the angle of the
+    /// last segment to the x axis [rad].
+    double kink = 0, last_to_x = 0;
+  };
+
+  /// The maximum tangential stress kink angle of crack_tip_kink() [rad].
+  inline double
+  crack_tip_kink_expected()
+  {
+    return meshfrac::Fracture::maximum_tangential_stress_angle(
+      1 / std::tan(45 * (M_PI / 180)));
+  }
+
+  /**
+   * The kink run of fracture_tip_kink: a centre crack of half-length 4 mm
+   * at 45 degrees to the load in crack_tip_plate(@p refinement), the
+   * traction ramped so that the equivalent mode I stress intensity of the
+   * kinked tip reaches K_c at 30 us, run to 40 us. One result per tip.
+   * Collective.
+   */
+  inline std::vector<KinkResult>
+  crack_tip_kink(const unsigned int refinement)
+  {
+    PlateSetup   setup = crack_tip_plate(refinement);
+    const double a = 0.004, beta = 45 * (M_PI / 180);
+    const double expected = crack_tip_kink_expected();
+    // The equivalent mode I stress intensity
+    // cos(theta/2) [K_I cos^2(theta/2) - 3/2 K_II sin(theta)] per unit
+    // remote stress.
+    const double c = std::cos(expected / 2), s_b = std::sin(beta),
+                 c_b = std::cos(beta);
+    const double K_per_stress =
+      std::sqrt(M_PI * a) * c *
+      (s_b * s_b * c * c - 1.5 * s_b * c_b * std::sin(expected));
+    setup.traction  = 1e9;
+    setup.ramp_time = 30e-6 * setup.traction * K_per_stress /
+                      crack_tip_toughness();
+    setup.end_time  = 40e-6;
+    const auto plate = centre_cracked_plate(setup, a, beta, crack_tip_model());
+    plate->run();
+
+    std::vector<KinkResult> results;
+    for (const auto &tip : plate->fracture->crack_tips()->cracks().tips())
+      {
+        // The tip's path: the initial crack, then its segments.
+        KinkResult         result;
+        const unsigned int n = tip.path.size();
+        result.segments      = n - 2;
+        if (n >= 4)
+          {
+            const Tensor<1, 3> before = tip.path[1] - tip.path[0],
+                               first  = tip.path[2] - tip.path[1],
+                               last   = tip.path[n - 1] - tip.path[n - 2];
+            result.kink =
+              std::atan2(cross_product_3d(before, first)[2], before * first);
+            result.last_to_x = std::acos(std::abs(last[0]) / last.norm());
+          }
+        results.push_back(result);
+      }
+    return results;
+  }
 } // namespace meshfrac_test
 
 #endif

@@ -31,68 +31,30 @@ main(int argc, char **argv)
 {
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   meshfrac_test::Log                       log;
-  using namespace meshfrac::Fracture;
-  const double degree = M_PI / 180;
+  const double                             degree = M_PI / 180;
 
-  FractureParameters tip_model;
-  tip_model.propagation = FractureParameters::Propagation::crack_tip_opening_angle;
-  tip_model.branching   = false;
-
-  meshfrac_test::PlateSetup setup;
-  setup.height   = 0.0405;
-  setup.cells_y  = 81;
-  const double a = 0.004, beta = 45 * degree;
-  const double expected = maximum_tangential_stress_angle(1 / std::tan(beta));
-  // The onset of the equivalent mode I stress intensity
-  // cos(theta/2) [K_I cos^2(theta/2) - 3/2 K_II sin(theta)] at 30 us.
-  CrackTipCriterion criterion;
-  criterion.critical_angle = tip_model.critical_opening_angle;
-  criterion.distance       = tip_model.opening_distance;
-  const double K_c         = criterion.equivalent_toughness(
-    meshfrac::Material::MaterialParameters().youngs_modulus);
-  const double c = std::cos(expected / 2), s_b = std::sin(beta),
-               c_b = std::cos(beta);
-  const double K_per_stress =
-    std::sqrt(M_PI * a) * c *
-    (s_b * s_b * c * c - 1.5 * s_b * c_b * std::sin(expected));
-  setup.traction  = 1e9;
-  setup.ramp_time = 30e-6 * setup.traction * K_per_stress / K_c;
-  setup.end_time  = 40e-6;
-
-  const auto plate =
-    meshfrac_test::centre_cracked_plate(setup, a, beta, tip_model);
-  plate->run();
-
-  const ThroughCracks &cracks = plate->fracture->crack_tips()->cracks();
+  const double expected = meshfrac_test::crack_tip_kink_expected();
   log << std::fixed << std::setprecision(2) << "expected kink "
       << expected / degree << " deg\n";
-  for (unsigned int t = 0; t < cracks.tips().size(); ++t)
+  const std::vector<meshfrac_test::KinkResult> tips =
+    meshfrac_test::crack_tip_kink(1);
+  for (unsigned int t = 0; t < tips.size(); ++t)
     {
-      const auto &tip = cracks.tips()[t];
-      // The tip's path: the initial crack, then its segments.
-      const unsigned int n = tip.path.size();
-      if (n < 4)
+      const meshfrac_test::KinkResult &tip = tips[t];
+      if (tip.segments < 2)
         {
           log << "tip " << t << ": did not grow twice\n";
           log.check(false, "tip " + std::to_string(t) + " kinks");
           continue;
         }
-      const dealii::Tensor<1, 3> before = tip.path[1] - tip.path[0],
-                                 first  = tip.path[2] - tip.path[1],
-                                 last   = tip.path[n - 1] - tip.path[n - 2];
-      const double kink =
-        std::atan2(cross_product_3d(before, first)[2], before * first);
-      const double to_x =
-        std::acos(std::abs(last[0]) / last.norm());
-      log << "tip " << t << ": " << n - 2 << " segments, first kink "
-          << kink / degree << " deg, last segment " << to_x / degree
-          << " deg from the x axis\n";
-      log.check(std::abs(kink - expected) < 5 * degree,
+      log << "tip " << t << ": " << tip.segments << " segments, first kink "
+          << tip.kink / degree << " deg, last segment "
+          << tip.last_to_x / degree << " deg from the x axis\n";
+      log.check(std::abs(tip.kink - expected) < 5 * degree,
                 "tip " + std::to_string(t) +
                   " kinks by the maximum tangential stress angle");
-      log.check(to_x < 20 * degree,
-                "tip " + std::to_string(t) +
-                  " runs normal to the load");
+      log.check(tip.last_to_x < 20 * degree,
+                "tip " + std::to_string(t) + " runs normal to the load");
     }
   return log.status();
 }

@@ -45,65 +45,29 @@ main(int argc, char **argv)
 {
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   meshfrac_test::Log                       log;
-  using namespace meshfrac::Fracture;
-
-  FractureParameters tip_model;
-  tip_model.propagation = FractureParameters::Propagation::crack_tip_opening_angle;
-  tip_model.branching   = false;
-  CrackTipCriterion criterion;
-  criterion.critical_angle = tip_model.critical_opening_angle;
-  criterion.distance       = tip_model.opening_distance;
-  const double K_c         = criterion.equivalent_toughness(
-    meshfrac::Material::MaterialParameters().youngs_modulus);
 
   std::vector<double> onsets, expected;
   for (const double a : {0.004, 0.006})
     {
-      meshfrac_test::PlateSetup setup;
-      setup.height  = 0.0405;
-      setup.cells_y = 81;
-      const double W = setup.width;
-      const double sigma_c =
-        K_c / (std::sqrt(M_PI * a) * std::sqrt(1 / std::cos(M_PI * a / W)));
-      // sigma_c at 30 us, run to 1.25 sigma_c.
-      setup.traction  = 1e9;
-      setup.ramp_time = 30e-6 * setup.traction / sigma_c;
-      setup.end_time  = 1.25 * 30e-6;
-      const auto plate =
-        meshfrac_test::centre_cracked_plate(setup, a, 0.5 * M_PI, tip_model);
-      double onset = 0;
-      plate->run([&](const double time) {
-        for (const auto &tip : plate->fracture->crack_tips()->cracks().tips())
-          if (onset == 0 && tip.grown > 0)
-            onset = setup.traction * time / setup.ramp_time;
-      });
-      const CrackTipPropagation &tips = *plate->fracture->crack_tips();
-      double                     tilt = 0;
-      for (const auto &segment : tips.cracks().segments())
-        {
-          const dealii::Tensor<1, 3> d = segment.b - segment.a;
-          tilt =
-            meshfrac_test::nan_max(tilt, std::asin(std::abs(d[1]) / d.norm()));
-        }
+      const meshfrac_test::OnsetResult r = meshfrac_test::crack_tip_onset(a, 1);
       log << std::fixed << std::setprecision(2) << "a = " << a * 1e3
-          << " mm: expected onset " << sigma_c / 1e6 << " MPa, measured "
-          << onset / 1e6 << " MPa (" << std::setprecision(1)
-          << 100 * (onset / sigma_c - 1) << "%), "
-          << tips.cracks().segments().size() - 1 << " segments, largest tilt "
-          << tilt * 180 / M_PI << " deg, largest speed " << std::setprecision(0)
-          << tips.largest_speed() << " m/s of " << tips.maximum_speed()
-          << '\n';
-      log.check(onset > 0 && std::abs(onset / sigma_c - 1) < 0.15,
+          << " mm: expected onset " << r.expected / 1e6 << " MPa, measured "
+          << r.onset / 1e6 << " MPa (" << std::setprecision(1)
+          << 100 * (r.onset / r.expected - 1) << "%), " << r.segments
+          << " segments, largest tilt " << r.tilt * 180 / M_PI
+          << " deg, largest speed " << std::setprecision(0) << r.largest_speed
+          << " m/s of " << r.maximum_speed << '\n';
+      log.check(r.onset > 0 && std::abs(r.onset / r.expected - 1) < 0.15,
                 "onset within 15% of K = K_c at a = " +
                   std::to_string(int(a * 1e3)) + " mm");
-      log.check(tilt < 5 * M_PI / 180, "mode I crack runs straight");
-      log.check(tips.largest_speed() <= tips.maximum_speed() * (1 + 1e-12),
+      log.check(r.tilt < 5 * M_PI / 180, "mode I crack runs straight");
+      log.check(r.largest_speed <= r.maximum_speed * (1 + 1e-12),
                 "never faster than the Rayleigh speed");
-      onsets.push_back(onset);
-      expected.push_back(sigma_c);
+      onsets.push_back(r.onset);
+      expected.push_back(r.expected);
     }
   const double ratio = onsets[0] / onsets[1], closed = expected[0] / expected[1];
-  log << std::setprecision(3) << "K_c " << K_c / 1e6
+  log << std::setprecision(3) << "K_c " << meshfrac_test::crack_tip_toughness() / 1e6
       << " MPa sqrt(m); onset ratio " << ratio << ", closed form " << closed
       << '\n';
   log.check(std::abs(ratio / closed - 1) < 0.10,
