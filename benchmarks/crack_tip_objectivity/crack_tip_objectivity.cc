@@ -7,7 +7,8 @@
 // the first kink of each tip of the inclined crack against the maximum
 // tangential stress angle; then the change from the first refinement to each
 // other (the bounds: onset within 10%, kink within 5 degrees).
-// Run: mpirun -np 2 ./build/benchmarks/meshfrac-benchmark-crack-tip-objectivity 1 2
+// Run: bash benchmarks/crack_tip_objectivity/run.sh (mpirun -np 2
+// ./build/meshfrac-benchmark-crack-tip-objectivity 1 2).
 
 #include "fracture_test_tools.h"
 
