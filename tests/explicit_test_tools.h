@@ -4,6 +4,8 @@
 // Helpers shared by the explicit-dynamics tests: the short tube section run
 // through Simulation, and reading its CSV and JSON output back.
 
+#include "tests.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -60,18 +62,14 @@ namespace meshfrac_test
                &stored = statistics.at(10), &separation = statistics.at(11);
     double peak = 0;
     for (unsigned int i = 0; i < kinetic.size(); ++i)
-      peak = std::max({peak,
-                       std::abs(kinetic[i]),
-                       std::abs(internal[i]),
-                       std::abs(external[i])});
+      peak = nan_max(nan_max(peak, std::abs(kinetic[i])),
+                     nan_max(std::abs(internal[i]), std::abs(external[i])));
     double largest = 0;
     for (unsigned int i = 0; i < kinetic.size(); ++i)
-      {
-        const double error = std::abs(kinetic[i] + stored[i] + plastic[i] +
-                                      separation[i] - external[i]) /
-                             peak;
-        largest = std::isnan(error) ? error : std::max(largest, error);
-      }
+      largest = nan_max(largest,
+                        std::abs(kinetic[i] + stored[i] + plastic[i] +
+                                 separation[i] - external[i]) /
+                          peak);
     return largest;
   }
 

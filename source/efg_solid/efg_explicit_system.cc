@@ -369,17 +369,15 @@ namespace meshfrac
     EFGExplicitSystem::state_energy() const
     {
       // Local sums, one reduction; then the particle forces' own.
-      double local[2] = {0, deactivated_energy};
+      TimeIntegration::StateEnergy local{0, deactivated_energy};
       for (unsigned int q = 0; q < cells.n_points(); ++q)
         if (active[q])
-          local[0] += material->stored_energy_density(states[q]) * cells.JxW[q];
+          local.stored +=
+            material->stored_energy_density(states[q]) * cells.JxW[q];
       if (stabilisation && u_ghosted.size() > 0)
-        local[0] += stabilisation->energy(u_ghosted);
-      double global[2];
-      Utilities::MPI::sum(ArrayView<const double>(local, 2),
-                          tria.get_communicator(),
-                          ArrayView<double>(global, 2));
-      TimeIntegration::StateEnergy energy{global[0], global[1]};
+        local.stored += stabilisation->energy(u_ghosted);
+      TimeIntegration::StateEnergy energy =
+        TimeIntegration::sum(local, tria.get_communicator());
       for (const auto &particle_force_energy : particle_force_energies)
         {
           const Fracture::ParticleForceEnergy e = particle_force_energy();

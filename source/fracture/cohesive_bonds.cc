@@ -96,15 +96,15 @@ namespace meshfrac
       for (const Bond &bond : bonds)
         if (bond.counted)
           {
-            const double opening =
+            // The opening of the last add_forces(): at most max_opening.
+            const double opening = std::min(
               (positions(bond.partner).distance(positions(bond.owned)) -
                bond.length) /
-              bond.cosine;
+                bond.cosine,
+              bond.max_opening);
             if (opening > 0 && bond.max_opening < delta_c)
               local += 0.5 * bond.area * bond.cosine *
-                       traction(std::min(opening, bond.max_opening),
-                                bond.max_opening) *
-                       std::min(opening, bond.max_opening);
+                       traction(opening, bond.max_opening) * opening;
           }
       return Utilities::MPI::sum(local, comm);
     }

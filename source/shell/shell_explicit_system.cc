@@ -481,15 +481,11 @@ namespace meshfrac
     TimeIntegration::StateEnergy
     ShellExplicitSystem::state_energy() const
     {
-      double local[2] = {0, eroded_energy};
+      TimeIntegration::StateEnergy local{0, eroded_energy};
       for (const CellData &data : cells)
         if (!data.eroded)
-          local[0] += stored_energy(data);
-      double global[2];
-      Utilities::MPI::sum(ArrayView<const double>(local, 2),
-                          triangulation.get_communicator(),
-                          ArrayView<double>(global, 2));
-      return {global[0], global[1]};
+          local.stored += stored_energy(data);
+      return TimeIntegration::sum(local, triangulation.get_communicator());
     }
 
 

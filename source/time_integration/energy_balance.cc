@@ -6,6 +6,19 @@ namespace meshfrac
 {
   namespace TimeIntegration
   {
+    StateEnergy
+    sum(const StateEnergy &local, const MPI_Comm comm)
+    {
+      const double parts[2] = {local.stored, local.separation};
+      double       total[2];
+      dealii::Utilities::MPI::sum(dealii::ArrayView<const double>(parts, 2),
+                                  comm,
+                                  dealii::ArrayView<double>(total, 2));
+      return {total[0], total[1]};
+    }
+
+
+
     void
     EnergyBalance::update_peak()
     {

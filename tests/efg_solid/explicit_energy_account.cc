@@ -208,9 +208,11 @@ namespace
           }
         meshfrac::TimeIntegration::EnergyBalance balance = info.energy;
         balance.state = system.state_energy();
-        result.work_error = std::max(result.work_error, balance.relative_error());
+        result.work_error =
+          meshfrac_test::nan_max(result.work_error, balance.relative_error());
         result.account_error =
-          std::max(result.account_error, balance.relative_account_error());
+          meshfrac_test::nan_max(result.account_error,
+                                 balance.relative_account_error());
         result.plastic    = balance.plastic / balance.peak;
         result.separation = balance.state.separation / balance.peak;
       });

@@ -81,6 +81,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <numeric>
 #include <sstream>
 
 int
@@ -172,7 +173,7 @@ main(int argc, char **argv)
             "fragment count settled over the last 2 us");
 
   const double largest_error =
-    *std::max_element(energy_error.begin(), energy_error.end());
+    std::accumulate(energy_error.begin(), energy_error.end(), 0., meshfrac_test::nan_max);
   const double account = meshfrac_test::largest_account_error(statistics);
   log << std::scientific << std::setprecision(1)
       << "largest energy error / peak energy: " << largest_error << '\n'
@@ -201,7 +202,7 @@ main(int argc, char **argv)
   log.check(std::abs(dissipated.back() / separated - 1) < 0.02,
             "the separated cracks dissipate G_c per unit area (2%)");
   const double largest_cohesive_error =
-    *std::max_element(cohesive_error.begin(), cohesive_error.end());
+    std::accumulate(cohesive_error.begin(), cohesive_error.end(), 0., meshfrac_test::nan_max);
   log << std::scientific << std::setprecision(1)
       << "largest energy error / peak energy: " << largest_cohesive_error
       << '\n';

@@ -1,6 +1,8 @@
 #ifndef meshfrac_solvers_energy_balance_h
 #define meshfrac_solvers_energy_balance_h
 
+#include <deal.II/base/mpi.h>
+
 namespace meshfrac
 {
   namespace TimeIntegration
@@ -23,6 +25,10 @@ namespace meshfrac
       /// the cohesive bonds dissipated.
       double separation = 0;
     };
+
+    /// The sum over the ranks of @p comm of their parts @p local. Collective.
+    StateEnergy
+    sum(const StateEnergy &local, MPI_Comm comm);
 
 
 
