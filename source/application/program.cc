@@ -12,8 +12,9 @@ namespace meshfrac
     std::string
     usage(const ProgramDescription &program)
     {
-      return "usage: " + program.name +
-             " FILE.prm | --print-parameters | --help";
+      return "usage: " + program.name + " FILE.prm | " +
+             (program.resume ? "--resume OUTPUT_DIR | " : "") +
+             "--print-parameters | --help";
     }
 
     /// @p text with its control characters (a binary file given as the
@@ -43,6 +44,14 @@ namespace meshfrac
         dealii::ParameterHandler prm;
         program.declare_parameters(prm);
 
+        if (program.resume && arguments.size() == 2 &&
+            arguments[0] == "--resume")
+          {
+            const std::string &directory = arguments[1];
+            parse_parameter_file(prm, directory + "/parameters.prm");
+            program.resume(prm, directory);
+            return 0;
+          }
         if (arguments.size() != 1)
           throw InputError("expected exactly one argument; " + usage(program));
 

@@ -21,13 +21,16 @@
 #include <meshfrac/geometry/notched_tube_mesher.h>
 #include <meshfrac/geometry/tube_closed_form.h>
 #include <meshfrac/postprocess/mesh_output.h>
+#include <meshfrac/time_integration/checkpoint.h>
 
 namespace meshfrac
 {
   Simulation::Simulation(const dealii::ParameterHandler &prm,
-                         const Parameters               &parameters)
+                         const Parameters               &parameters,
+                         const bool                      resume)
     : prm(prm)
     , parameters(parameters)
+    , resume(resume)
   {
   }
 
@@ -48,6 +51,19 @@ namespace meshfrac
     Parameters parameters;
     parameters.parse(prm);
     Simulation(prm, parameters).run();
+  }
+
+
+
+  void
+  Simulation::resume_from_parameters(dealii::ParameterHandler &prm,
+                                     const std::string        &directory)
+  {
+    Parameters parameters;
+    parameters.parse(prm);
+    // The run's own directory, wherever it was named from.
+    parameters.output_directory = directory;
+    Simulation(prm, parameters, true).run();
   }
 
 
@@ -87,6 +103,14 @@ namespace meshfrac
                   "(the crack facets go through failed quadrature points; "
                   "with Integration = particles they would go through the "
                   "particles)");
+    const auto &output = parameters.output;
+    require_input((output.checkpoint_interval == 0 &&
+                   output.checkpoint_wall_time == 0) ||
+                    (solver.method == Method::efg &&
+                     solver.analysis == Analysis::explicit_dynamics),
+                  "Output/Checkpoint interval and Checkpoint wall time are "
+                  "for explicit EFG runs (Solver/Method = EFG, Analysis = "
+                  "explicit dynamics); set them to 0");
   }
 
 
@@ -103,10 +127,18 @@ namespace meshfrac
     const std::filesystem::path directory(parameters.output_directory);
     // Known on rank 0 only: whether this run created the directory.
     bool created = false;
-    run_on_root(comm, [&]() {
-      created = !std::filesystem::exists(directory);
-      prepare_output_directory(directory, prm);
-    });
+    if (!resume)
+      run_on_root(comm, [&]() {
+        created = !std::filesystem::exists(directory);
+        prepare_output_directory(directory, prm);
+      });
+    else
+      require_input(parameters.solver.method == SolverParameters::Method::efg &&
+                      parameters.solver.analysis ==
+                        SolverParameters::Analysis::explicit_dynamics &&
+                      !parameters.solver.mesh_only(),
+                    "--resume " + directory.string() +
+                      ": only explicit EFG runs have checkpoints");
     Postprocess::RunSummary summary;
     try
       {
@@ -125,8 +157,8 @@ namespace meshfrac
           std::filesystem::remove_all(directory);
         throw;
       }
-    summary.total_wall_time_s = timer.wall_time();
-    const double peak         = peak_resident_memory();
+    summary.total_wall_time_s            = timer.wall_time();
+    const double                    peak = peak_resident_memory();
     Postprocess::RunSummary::Memory memory =
       summary.memory.value_or(Postprocess::RunSummary::Memory());
     memory.peak_max = Utilities::MPI::max(peak, comm);
@@ -173,7 +205,12 @@ namespace meshfrac
 
     parallel::distributed::Triangulation<3> triangulation(comm);
     Geometry::read_background_mesh(msh_file, triangulation);
-    Geometry::refine_near_notch(parameters.geometry, triangulation);
+    if (resume)
+      triangulation.load(
+        TimeIntegration::Checkpoints(directory, comm).newest() +
+        "/triangulation");
+    else
+      Geometry::refine_near_notch(parameters.geometry, triangulation);
     const Geometry::MeshMeasures measures =
       Geometry::measure_mesh(triangulation);
     Postprocess::write_background_mesh(triangulation, directory);
@@ -199,7 +236,7 @@ namespace meshfrac
         parameters, triangulation, directory, summary, std::cout);
     else
       Drivers::run_efg_explicit_dynamics(
-        parameters, triangulation, directory, summary, std::cout);
+        parameters, triangulation, directory, summary, std::cout, resume);
   }
 
 

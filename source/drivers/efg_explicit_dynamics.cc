@@ -80,6 +80,13 @@ namespace meshfrac
                         {"damage", damage}});
         }
 
+        /// Write or read the outputs written so far (a checkpoint).
+        void
+        serialize(Archive &archive)
+        {
+          archive &writer;
+        }
+
         /// The shape table at the particles (for crack updates).
         EFG::ShapeTable<3> &
         shape_table()
@@ -119,8 +126,10 @@ namespace meshfrac
                                   true,
                                   true});
         const auto &material = parameters.material;
-        setup.rayleigh_speed      = Fracture::plane_stress_rayleigh_speed(
-          material.youngs_modulus, material.poissons_ratio, material.density);
+        setup.rayleigh_speed =
+          Fracture::plane_stress_rayleigh_speed(material.youngs_modulus,
+                                                material.poissons_ratio,
+                                                material.density);
         return setup;
       }
 
@@ -150,13 +159,13 @@ namespace meshfrac
 
         /// Set up the fracture of @p system (if enabled), its cracks cutting
         /// @p obstacles and the shape tables of @p gauges and @p solution.
-        FractureRecord(const Parameters                 &parameters,
-                       EFGExplicitSystem                &system,
-                       EFG::Visibility<3>               &obstacles,
-                       EFGSolid::ExplicitGaugeProbe     &gauges,
-                       SolutionOutput                   &solution,
-                       const std::string                &directory,
-                       std::ostream                     &out)
+        FractureRecord(const Parameters             &parameters,
+                       EFGExplicitSystem            &system,
+                       EFG::Visibility<3>           &obstacles,
+                       EFGSolid::ExplicitGaugeProbe &gauges,
+                       SolutionOutput               &solution,
+                       const std::string            &directory,
+                       std::ostream                 &out)
           : system(system)
           , out(out)
           , root(Utilities::MPI::this_mpi_process(
@@ -164,12 +173,10 @@ namespace meshfrac
           , crack_output(directory, system.particles().get_communicator())
         {
           const auto &geometry = parameters.geometry;
-          notch_start =
-            geometry.has_notch() ? geometry.notch_start() :
-                                   0.5 * geometry.tube_length;
-          notch_end =
-            geometry.has_notch() ? geometry.notch_end() :
-                                   0.5 * geometry.tube_length;
+          notch_start          = geometry.has_notch() ? geometry.notch_start() :
+                                                        0.5 * geometry.tube_length;
+          notch_end            = geometry.has_notch() ? geometry.notch_end() :
+                                                        0.5 * geometry.tube_length;
           if (!parameters.fracture.enable)
             return;
           const bool with_tips =
@@ -264,10 +271,10 @@ namespace meshfrac
         {
           const double interval = last_time - last_row_time;
           if (interval > 0)
-            max_speed = std::max(
-              {max_speed,
-               (crack.upstream - last_crack.upstream) / interval,
-               (crack.downstream - last_crack.downstream) / interval});
+            max_speed =
+              std::max({max_speed,
+                        (crack.upstream - last_crack.upstream) / interval,
+                        (crack.downstream - last_crack.downstream) / interval});
           last_crack = crack;
           if (const auto *tips = model->crack_tips())
             {
@@ -297,9 +304,10 @@ namespace meshfrac
         std::vector<double>
         damage() const
         {
-          return model ? model->bonds().damage() :
-                         std::vector<double>(
-                           system.particles().n_locally_owned(), 0.);
+          return model ?
+                   model->bonds().damage() :
+                   std::vector<double>(system.particles().n_locally_owned(),
+                                       0.);
         }
 
         /// At a solution output: the peaks so far and crack.pvd.
@@ -354,8 +362,7 @@ namespace meshfrac
               keys.set("crack_tip_turn_angles", turns);
               keys.set("crack_tip_arrest_times", arrests);
             }
-          keys.set("peak_quadrature_principal_stress",
-                   peaks.quadrature_stress);
+          keys.set("peak_quadrature_principal_stress", peaks.quadrature_stress);
           keys.set("peak_smoothed_principal_stress", peaks.smoothed_stress);
           keys.set("peak_equivalent_plastic_strain", peaks.plastic_strain);
           if (!model->facets().empty())
@@ -367,6 +374,19 @@ namespace meshfrac
                        std::atan2(facet.centre[2], facet.centre[1]) * 180 /
                          M_PI);
             }
+        }
+
+        /// Write or read the fracture and its records (a checkpoint).
+        void
+        serialize(Archive &archive)
+        {
+          archive.section("FractureRecord");
+          if (model)
+            archive &*model;
+          if (tip_file)
+            archive &*tip_file;
+          archive &crack_output &broken_bonds &fragments &crack &last_crack
+            &last_time &last_row_time &grown_at_last_row &max_speed &peaks;
         }
 
         std::int64_t
@@ -422,9 +442,10 @@ namespace meshfrac
 
       /// The EFG system of the run's parameters on @p triangulation.
       std::unique_ptr<EFGExplicitSystem>
-      create_system(const Parameters                              &parameters,
-                    const parallel::distributed::Triangulation<3> &triangulation,
-                    const EFG::Visibility<3>                      &obstacles)
+      create_system(
+        const Parameters                              &parameters,
+        const parallel::distributed::Triangulation<3> &triangulation,
+        const EFG::Visibility<3>                      &obstacles)
       {
         const auto &geometry = parameters.geometry;
         auto        system   = std::make_unique<EFGExplicitSystem>(
@@ -451,10 +472,10 @@ namespace meshfrac
       void
       report_system(const EFGExplicitSystem &system, std::ostream &out)
       {
-        const auto n_particles = system.particles().n_global();
-        const auto n_points    = system.n_quadrature_points();
-        const auto n_fixed     = system.n_constrained_particles();
-        const double stable    = system.stable_time_step();
+        const auto   n_particles = system.particles().n_global();
+        const auto   n_points    = system.n_quadrature_points();
+        const auto   n_fixed     = system.n_constrained_particles();
+        const double stable      = system.stable_time_step();
         if (Utilities::MPI::this_mpi_process(
               system.particles().get_communicator()) == 0)
           out << "meshfrac: EFG: " << n_particles << " particles, " << n_points
@@ -474,7 +495,8 @@ namespace meshfrac
       const parallel::distributed::Triangulation<3> &triangulation,
       const std::string                             &directory,
       Postprocess::RunSummary                       &summary,
-      std::ostream                                  &out)
+      std::ostream                                  &out,
+      const bool                                     resume)
     {
       const MPI_Comm comm = triangulation.get_communicator();
       const bool     root = Utilities::MPI::this_mpi_process(comm) == 0;
@@ -487,8 +509,10 @@ namespace meshfrac
       const auto   n_particles = system.particles().n_global();
       const double volume      = system.material_volume();
 
-      EFGSolid::ExplicitGaugeProbe probe(
-        triangulation, system, &obstacles, parameters.efg.conditioning_threshold);
+      EFGSolid::ExplicitGaugeProbe    probe(triangulation,
+                                         system,
+                                         &obstacles,
+                                         parameters.efg.conditioning_threshold);
       const Postprocess::StrainGauges gauges(parameters.geometry,
                                              parameters.output.gauge_points,
                                              probe,
@@ -512,10 +536,17 @@ namespace meshfrac
         solution.write(time, velocity, fracture.damage());
         fracture.write_output(time);
       };
+      hooks.serialize = [&](Archive &archive) { archive &fracture &solution; };
+      hooks.checkpoint_files = [&](const std::string &checkpoint) {
+        triangulation.save(checkpoint + "/triangulation");
+      };
       const ExplicitLoopResult result =
         run_explicit_loop(system,
                           {parameters.solver.end_time,
-                           parameters.explicit_dynamics},
+                           parameters.explicit_dynamics,
+                           {parameters.output.checkpoint_interval,
+                            60 * parameters.output.checkpoint_wall_time,
+                            resume}},
                           directory,
                           hooks,
                           out);
@@ -526,16 +557,16 @@ namespace meshfrac
       summary.n_cells             = triangulation.n_global_active_cells();
       summary.material_volume     = volume;
       fracture.summarise(summary);
-      summary.solver_keys.set(
-        "time_internal_force_s",
-        Utilities::MPI::max(system.internal_force_time(), comm));
-      summary.solver_keys.set(
-        "time_material_update_s",
-        Utilities::MPI::max(system.material_update_time(), comm));
+      summary.solver_keys.set("time_internal_force_s",
+                              Utilities::MPI::max(system.internal_force_time(),
+                                                  comm));
+      summary.solver_keys.set("time_material_update_s",
+                              Utilities::MPI::max(system.material_update_time(),
+                                                  comm));
       if (root)
         out << "meshfrac: " << result.steps << " steps in "
-            << std::setprecision(4) << result.wall_time << " s: "
-            << double(n_particles) * result.steps / result.wall_time
+            << std::setprecision(4) << result.wall_time
+            << " s: " << double(n_particles) * result.steps / result.wall_time
             << " particle-steps/s, energy error "
             << result.energy.relative_error() << ", "
             << fracture.n_broken_bonds() << " broken bonds, "

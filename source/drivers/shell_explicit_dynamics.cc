@@ -24,7 +24,6 @@ namespace meshfrac
 
 
 
-
     void
     run_shell_explicit_dynamics(const Parameters        &parameters,
                                 const std::string       &directory,
@@ -103,9 +102,9 @@ namespace meshfrac
                                              parameters.output.gauge_points,
                                              probe,
                                              comm);
-      Shell::SolutionSeries solution(directory, comm);
-      unsigned long long    eroded = 0;
-      DistributedVector     ghosted_velocity;
+      Shell::SolutionSeries           solution(directory, comm);
+      unsigned long long              eroded = 0;
+      DistributedVector               ghosted_velocity;
       system.initialize_vector(ghosted_velocity);
 
       ExplicitLoopHooks hooks;
@@ -128,8 +127,8 @@ namespace meshfrac
         columns.broken_bonds = eroded;
         return columns;
       };
-      hooks.gauges = &gauges;
-      hooks.write_output  = [&](const double             time,
+      hooks.gauges       = &gauges;
+      hooks.write_output = [&](const double             time,
                                const DistributedVector &velocity) {
         ghosted_velocity.copy_locally_owned_data_from(velocity);
         ghosted_velocity.update_ghost_values();
@@ -141,7 +140,7 @@ namespace meshfrac
       };
       const ExplicitLoopResult result =
         run_explicit_loop(system,
-                          {end_time, parameters.explicit_dynamics},
+                          {end_time, parameters.explicit_dynamics, {}},
                           directory,
                           hooks,
                           out);

@@ -86,7 +86,7 @@ namespace meshfrac
       nearest_point_of_triangle(const Point<3>                &x,
                                 const std::array<Point<3>, 3> &tri)
       {
-        const Point<3> &a = tri[0], &b = tri[1], &c = tri[2];
+        const Point<3>    &a = tri[0], &b = tri[1], &c = tri[2];
         const Tensor<1, 3> ab = b - a, ac = c - a, ap = x - a;
         const double       d1 = ab * ap, d2 = ac * ap;
         if (d1 <= 0 && d2 <= 0)
@@ -152,6 +152,22 @@ namespace meshfrac
 
 
     template <int dim>
+    void
+    Visibility<dim>::serialize(Archive &archive)
+    {
+      archive.section("Visibility");
+      archive &boxes &is_facet &triangles &triangle_of;
+      if (archive.loading())
+        {
+          tree.clear();
+          for (unsigned int k = 0; k < boxes.size(); ++k)
+            tree.insert(std::make_pair(boxes[k], k));
+        }
+    }
+
+
+
+    template <int dim>
     bool
     Visibility<dim>::may_block(const BoundingBox<dim> &box) const
     {
@@ -199,10 +215,10 @@ namespace meshfrac
             ObstaclePoint candidate;
             if (is_facet[o])
               {
-                const auto &tri  = triangles[triangle_of[o]];
-                candidate.point  = nearest_point_of_triangle(x, tri);
-                candidate.normal = cross_product_3d(tri[1] - tri[0],
-                                                    tri[2] - tri[0]);
+                const auto &tri = triangles[triangle_of[o]];
+                candidate.point = nearest_point_of_triangle(x, tri);
+                candidate.normal =
+                  cross_product_3d(tri[1] - tri[0], tri[2] - tri[0]);
                 candidate.normal /= candidate.normal.norm();
               }
             else

@@ -48,8 +48,8 @@ namespace meshfrac
       find_min_spacing();
       set_up_stabilisation(parameters);
       initialize_points();
-      std::vector<std::pair<BoundingBox<3>,
-                            Triangulation<3>::active_cell_iterator>>
+      std::vector<
+        std::pair<BoundingBox<3>, Triangulation<3>::active_cell_iterator>>
         boxes;
       for (const auto &cell : tria.active_cell_iterators())
         if (cell->is_locally_owned())
@@ -492,7 +492,8 @@ namespace meshfrac
 
 
     std::vector<std::optional<Tensor<1, 3>>>
-    EFGExplicitSystem::displacements_at(const std::vector<Point<3>> &points) const
+    EFGExplicitSystem::displacements_at(
+      const std::vector<Point<3>> &points) const
     {
       namespace bgi = boost::geometry::index;
       // The points in this rank's cells; a point on a face between two
@@ -591,6 +592,20 @@ namespace meshfrac
              cells.rcond[q] < conditioning_ratio * initial_rcond[q]))
           deactivate(q);
       return n_rebuilt;
+    }
+
+
+
+    void
+    EFGExplicitSystem::serialize(Archive &archive)
+    {
+      archive.section("EFGExplicitSystem");
+      if (u_ghosted.size() == 0)
+        initialize_vector(u_ghosted);
+      archive &u_ghosted &F_old &F_new &P &active &states &plastic_increment
+        &plastic_work_local &deactivated_energy;
+      if (archive.loading())
+        u_ghosted.update_ghost_values();
     }
 
 

@@ -1,5 +1,6 @@
 #include <deal.II/base/mpi.h>
 #include <deal.II/numerics/rtree.h>
+#include <meshfrac/core/input_error.h>
 #include <meshfrac/fracture/bond_network.h>
 
 namespace meshfrac
@@ -139,6 +140,22 @@ namespace meshfrac
           result[i] = n > 0 ? double(n_broken) / n : 0.;
         }
       return result;
+    }
+
+
+
+    void
+    BondNetwork::serialize(Archive &archive)
+    {
+      // The bonds themselves follow from the particles; their state is
+      // which are broken.
+      archive.section("BondNetwork");
+      std::uint64_t n_bonds = broken.size();
+      archive      &n_bonds;
+      require_input(n_bonds == broken.size(),
+                    "the checkpoint holds another bond network (another "
+                    "mesh or partition)");
+      archive &broken &n_broken_local;
     }
   } // namespace Fracture
 } // namespace meshfrac

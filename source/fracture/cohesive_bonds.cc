@@ -141,5 +141,14 @@ namespace meshfrac
         });
       return Utilities::MPI::sum(local, comm);
     }
+
+
+
+    void
+    CohesiveBonds::serialize(Archive &archive)
+    {
+      archive.section("CohesiveBonds");
+      archive &bonds &spent_energy;
+    }
   } // namespace Fracture
 } // namespace meshfrac

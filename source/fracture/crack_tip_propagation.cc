@@ -65,7 +65,9 @@ namespace meshfrac
       const Tensor<1, 3> n       = normal - (normal * nu) * nu;
       if (n.norm() < 1e-6 * normal.norm())
         return {}; // a principal plane parallel to the wall: no through crack
-      return through_cracks.add_seed(x, cross_product_3d(nu, n / n.norm()), time);
+      return through_cracks.add_seed(x,
+                                     cross_product_3d(nu, n / n.norm()),
+                                     time);
     }
 
 
@@ -84,10 +86,9 @@ namespace meshfrac
           // carried back along the surface), also where the path behind a
           // kinked tip still runs along the crack before the kink: the
           // field of the new tip is mode I in its own frame.
-          const Tensor<1, 3> t = surface.transport(this_tip.direction,
-                                                   this_tip.position,
-                                                   p.point);
-          Tensor<1, 3>       m = cross_product_3d(surface.normal(p.point), t);
+          const Tensor<1, 3> t =
+            surface.transport(this_tip.direction, this_tip.position, p.point);
+          Tensor<1, 3> m = cross_product_3d(surface.normal(p.point), t);
           m /= m.norm();
           const Point<3> x = surface.at_depth(p.point, depth);
           reading.points.push_back(x + offset * m);
@@ -96,8 +97,9 @@ namespace meshfrac
           reading.directions.push_back(t / t.norm());
         }
       // Last: just behind the tip (is the tip still in the body?).
-      reading.points.push_back(surface.at_depth(
-        through_cracks.behind(tip, {offset}).front().point, depth));
+      reading.points.push_back(
+        surface.at_depth(through_cracks.behind(tip, {offset}).front().point,
+                         depth));
       return reading;
     }
 
@@ -129,7 +131,7 @@ namespace meshfrac
         body.displacements_at(points);
 
       std::vector<ThroughCracks::Segment> segments;
-      const double time_per_segment =
+      const double                        time_per_segment =
         through_cracks.segment_length() / speed_limit;
       unsigned int first = 0;
       for (unsigned int a = 0; a < active.size(); ++a)
@@ -149,7 +151,8 @@ namespace meshfrac
           bool                complete = true;
           for (unsigned int k = 0; k < n; ++k)
             {
-              const auto &plus = u[start + 2 * k], &minus = u[start + 2 * k + 1];
+              const auto &plus  = u[start + 2 * k],
+                         &minus = u[start + 2 * k + 1];
               if (!plus || !minus)
                 {
                   complete = false;
@@ -176,6 +179,15 @@ namespace meshfrac
             segments.push_back(through_cracks.advance(tip, e.kink_angle, time));
         }
       return segments;
+    }
+
+
+
+    void
+    CrackTipPropagation::serialize(Archive &archive)
+    {
+      archive.section("CrackTipPropagation");
+      archive &through_cracks &cuts &fastest &last_largest_ratio;
     }
   } // namespace Fracture
 } // namespace meshfrac

@@ -169,15 +169,15 @@ namespace meshfrac
               cohesion->add_forces(positions, force);
             },
             [this, positions]() {
-              const MPI_Comm comm =
-                this->body.particles().get_communicator();
-              return ParticleForceEnergy{
-                cohesion->stored_energy(positions, comm),
-                cohesion->dissipated_energy(comm)};
+              const MPI_Comm comm = this->body.particles().get_communicator();
+              return ParticleForceEnergy{cohesion->stored_energy(positions,
+                                                                 comm),
+                                         cohesion->dissipated_energy(comm)};
             });
         }
-      if (crack_tips && parameters.propagation ==
-                          FractureParameters::Propagation::crack_tip_opening_angle)
+      if (crack_tips &&
+          parameters.propagation ==
+            FractureParameters::Propagation::crack_tip_opening_angle)
         {
           // Segments of half the mean support radius, unless given.
           double sum = 0;
@@ -518,7 +518,7 @@ namespace meshfrac
           regions.push_back(box);
           CrackFacet         facet;
           const Tensor<1, 3> chord = segment.b - segment.a;
-          facet.centre = surface.project(segment.a + 0.5 * chord);
+          facet.centre             = surface.project(segment.a + 0.5 * chord);
           facet.normal = cross_product_3d(surface.normal(facet.centre), chord);
           facet.normal /= facet.normal.norm();
           facet.radius         = 0.5 * chord.norm();
@@ -755,6 +755,34 @@ namespace meshfrac
             ++k;
           }
       return result;
+    }
+
+
+
+    void
+    FractureModel::serialize(Archive &archive)
+    {
+      archive.section("FractureModel");
+      visibility.serialize(archive);
+      archive &bond_network;
+      if (cohesion)
+        archive &*cohesion;
+      archive &all_facets &local_point_of_facet &is_segment &max_facet_radius;
+      if (tips)
+        archive &*tips;
+      if (!archive.loading())
+        return;
+      facet_tree.clear();
+      for (unsigned int f = 0; f < all_facets.size(); ++f)
+        if (f >= is_segment.size() || !is_segment[f])
+          facet_tree.insert(std::make_pair(all_facets[f].centre, f));
+      const std::vector<BoundingBox<3>> regions =
+        visibility.boxes_from(n_initial_obstacles);
+      if (regions.empty())
+        return;
+      body.rebuild_near(regions, parameters.conditioning_ratio);
+      for (EFG::ShapeTable<3> *table : attached)
+        table->update(regions);
     }
   } // namespace Fracture
 } // namespace meshfrac

@@ -39,7 +39,7 @@ namespace meshfrac
           const Tensor<1, 3> n = surface.normal(Point<3>());
           Tensor<1, 3>       helper;
           helper[std::abs(n[0]) < 0.9 ? 0 : 1] = 1;
-          axis_u = cross_product_3d(n, helper);
+          axis_u                               = cross_product_3d(n, helper);
           axis_u /= axis_u.norm();
           axis_v = cross_product_3d(n, axis_u);
         }
@@ -85,9 +85,9 @@ namespace meshfrac
 
       const auto new_tip = [&](const std::vector<Point<3>> &tip_path) {
         Tip tip;
-        tip.path     = tip_path;
-        tip.position = tip_path.back();
-        Tensor<1, 3> d = tip_path.back() - tip_path[tip_path.size() - 2];
+        tip.path             = tip_path;
+        tip.position         = tip_path.back();
+        Tensor<1, 3>       d = tip_path.back() - tip_path[tip_path.size() - 2];
         const Tensor<1, 3> n = mid_surface.normal(tip.position);
         d -= (d * n) * n;
         tip.direction         = d / d.norm();
@@ -156,10 +156,9 @@ namespace meshfrac
     ThroughCracks::first_contact(const Point<3> &a, const Point<3> &b) const
     {
       const auto   pa = coordinates(a), pb = coordinates(b);
-      const double period =
-        mid_surface.shape() == MidSurface::Shape::cylinder ?
-          2 * M_PI * std::hypot(a[1], a[2]) :
-          0.;
+      const double period = mid_surface.shape() == MidSurface::Shape::cylinder ?
+                              2 * M_PI * std::hypot(a[1], a[2]) :
+                              0.;
       const double tolerance = 1e-9 * length;
       double       first     = std::numeric_limits<double>::max();
       for (const Segment &segment : all_segments)
@@ -180,7 +179,7 @@ namespace meshfrac
           const std::array<double, 2> e = {{pb[0] - pa[0], pb[1] - pa[1]}},
                                       f = {{pd[0] - pc[0], pd[1] - pc[1]}},
                                       g = {{pc[0] - pa[0], pc[1] - pa[1]}};
-          const double det = e[0] * f[1] - e[1] * f[0];
+          const double det              = e[0] * f[1] - e[1] * f[0];
           if (std::abs(det) > 1e-14 * length * length)
             {
               const double s_ab = (g[0] * f[1] - g[1] * f[0]) / det;
@@ -190,8 +189,10 @@ namespace meshfrac
             }
           // The new end within the join distance of the segment.
           const double f2 = f[0] * f[0] + f[1] * f[1];
-          const double t  = std::clamp(
-            ((pb[0] - pc[0]) * f[0] + (pb[1] - pc[1]) * f[1]) / f2, 0., 1.);
+          const double t =
+            std::clamp(((pb[0] - pc[0]) * f[0] + (pb[1] - pc[1]) * f[1]) / f2,
+                       0.,
+                       1.);
           if (std::hypot(pb[0] - pc[0] - t * f[0], pb[1] - pc[1] - t * f[1]) <
               join_distance)
             first = std::min(first, 1.);
@@ -216,7 +217,7 @@ namespace meshfrac
         {
           // End on the crack met: at the crossing, or (for a near miss)
           // at the full length, and the tip is joined.
-          b = mid_surface.advance(tip.position, d, contact * length);
+          b          = mid_surface.advance(tip.position, d, contact * length);
           tip.active = false;
         }
       const Segment segment = add_segment(tip.position, b, time);
@@ -232,8 +233,7 @@ namespace meshfrac
       tip.largest_turn =
         std::max(tip.largest_turn,
                  std::acos(std::clamp(initial * tip.direction /
-                                        (initial.norm() *
-                                         tip.direction.norm()),
+                                        (initial.norm() * tip.direction.norm()),
                                       -1.,
                                       1.)));
       return segment;
@@ -270,9 +270,9 @@ namespace meshfrac
       double         best = std::numeric_limits<double>::infinity();
       for (const Segment &s : all_segments)
         {
-          const Tensor<1, 3> e  = s.b - s.a;
-          const double       t  = std::clamp((p - s.a) * e / (e * e), 0., 1.);
-          best = std::min(best, p.distance(s.a + t * e));
+          const Tensor<1, 3> e = s.b - s.a;
+          const double       t = std::clamp((p - s.a) * e / (e * e), 0., 1.);
+          best                 = std::min(best, p.distance(s.a + t * e));
         }
       return best;
     }
@@ -293,6 +293,15 @@ namespace meshfrac
           intervals.emplace_back(std::min(from, from + span), std::abs(span));
         }
       return angular_coverage(intervals);
+    }
+
+
+
+    void
+    ThroughCracks::serialize(Archive &archive)
+    {
+      archive.section("ThroughCracks");
+      archive &all_tips &all_segments;
     }
   } // namespace Fracture
 } // namespace meshfrac

@@ -11,5 +11,6 @@ main(int argc, char **argv)
      "the wall-pressure history of a detonation in a closed rigid tube "
      "(CJ state, 1D reactive Euler solver), for Loading/Model = pressure table",
      &meshfrac::Loading::declare_detonation_parameters,
-     &meshfrac::Loading::run_detonation});
+     &meshfrac::Loading::run_detonation,
+     {}});
 }

@@ -11,5 +11,6 @@ main(int argc, char **argv)
      "drives one material point along a homogeneous loading path and writes "
      "its stress-strain history as CSV",
      &meshfrac::Material::MaterialPointProgram::declare_parameters,
-     &meshfrac::Material::MaterialPointProgram::run});
+     &meshfrac::Material::MaterialPointProgram::run,
+     {}});
 }

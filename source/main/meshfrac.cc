@@ -10,5 +10,6 @@ main(int argc, char **argv)
     {"meshfrac",
      "dynamic fracture of thin tubes with the element-free Galerkin method",
      &meshfrac::Simulation::declare_parameters,
-     &meshfrac::Simulation::run_from_parameters});
+     &meshfrac::Simulation::run_from_parameters,
+     &meshfrac::Simulation::resume_from_parameters});
 }

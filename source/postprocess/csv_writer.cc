@@ -1,4 +1,6 @@
 #include <cstdio>
+#include <filesystem>
+#include <meshfrac/core/input_error.h>
 #include <meshfrac/postprocess/csv_writer.h>
 #include <stdexcept>
 
@@ -10,15 +12,24 @@ namespace meshfrac
                          const std::vector<std::string> &columns,
                          const MPI_Comm                 &comm)
       : n_columns(columns.size())
+      , filename(filename)
+      , writes(dealii::Utilities::MPI::this_mpi_process(comm) == 0)
     {
-      if (dealii::Utilities::MPI::this_mpi_process(comm) != 0)
-        return;
-      file.open(filename);
       for (unsigned int i = 0; i < columns.size(); ++i)
-        file << (i > 0 ? "," : "") << columns[i];
-      file << '\n' << std::flush;
+        header += (i > 0 ? "," : "") + columns[i];
+      header += '\n';
+    }
+
+
+
+    void
+    CsvWriter::create()
+    {
+      file.open(filename);
+      file << header << std::flush;
       if (!file)
         throw std::runtime_error("cannot write '" + filename + "'");
+      size = header.size();
     }
 
 
@@ -29,15 +40,45 @@ namespace meshfrac
       if (values.size() != n_columns)
         throw std::logic_error(
           "CsvWriter: a row with the wrong number of values");
-      if (!file.is_open())
+      if (!writes)
         return;
-      char buffer[32];
+      if (!file.is_open())
+        create();
+      char        buffer[32];
+      std::string row;
       for (unsigned int i = 0; i < values.size(); ++i)
         {
           std::snprintf(buffer, sizeof(buffer), "%.10g", values[i]);
-          file << (i > 0 ? "," : "") << buffer;
+          row += (i > 0 ? "," : "") + std::string(buffer);
         }
-      file << '\n' << std::flush;
+      row += '\n';
+      file << row << std::flush;
+      size += row.size();
+    }
+
+
+
+    void
+    CsvWriter::serialize(Archive &archive)
+    {
+      archive.section("CsvWriter");
+      archive &size;
+      if (!archive.loading() || !writes)
+        return;
+      file.close();
+      // An empty series (no row before the checkpoint) starts afresh.
+      if (size == 0)
+        return;
+      std::error_code error;
+      const auto      on_disk = std::filesystem::file_size(filename, error);
+      require_input(!error && on_disk >= size,
+                    "'" + filename +
+                      "' is shorter than at the checkpoint: the output "
+                      "directory was changed since");
+      std::filesystem::resize_file(filename, size);
+      file.open(filename, std::ios::app);
+      require_input(static_cast<bool>(file),
+                    "cannot append to '" + filename + "'");
     }
   } // namespace Postprocess
 } // namespace meshfrac

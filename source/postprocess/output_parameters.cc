@@ -57,6 +57,19 @@ namespace meshfrac
         "Strain gauges, comma-separated, each name:axial position "
         "[m]:angle [degrees] (angle 0 is the notch). gauges.csv gets one "
         "column of true hoop strain per gauge, at mid-wall.");
+      prm.declare_entry(
+        "Checkpoint interval",
+        "0",
+        dealii::Patterns::Double(0),
+        "Simulated time between checkpoints [s] of an explicit EFG run (0: "
+        "none). A checkpoint holds the whole state of the run in "
+        "OUTPUT_DIR/checkpoint-STEP (the last two are kept); `meshfrac "
+        "--resume OUTPUT_DIR` goes on from the newest one.");
+      prm.declare_entry("Checkpoint wall time",
+                        "0",
+                        dealii::Patterns::Double(0),
+                        "Wall-clock time between checkpoints [minutes] (0: "
+                        "none), for jobs that may be pre-empted.");
       prm.leave_subsection();
     }
 
@@ -66,7 +79,9 @@ namespace meshfrac
     OutputParameters::parse(dealii::ParameterHandler &prm)
     {
       prm.enter_subsection("Output");
-      gauge_points = parse_gauge_points(prm.get("Gauge points"));
+      gauge_points         = parse_gauge_points(prm.get("Gauge points"));
+      checkpoint_interval  = prm.get_double("Checkpoint interval");
+      checkpoint_wall_time = prm.get_double("Checkpoint wall time");
       prm.leave_subsection();
     }
 

@@ -83,18 +83,33 @@ namespace meshfrac
 
 
     void
+    CentralDifference::serialize(Archive &archive)
+    {
+      archive.section("CentralDifference");
+      archive &u &v &a &f_int &f_ext &energy &time &step;
+      if (archive.loading())
+        resumed = true;
+    }
+
+
+
+    void
     CentralDifference::run(
       const std::function<void(const StepInfo &)> &observer)
     {
       const DistributedVector &mass = system.lumped_mass();
-      system.initial_velocity(v);
-      system.compute_forces(time, 0, u, v, f_int, f_ext, energy.plastic);
-      compute_acceleration();
-      // The initial kinetic energy counts as external work put in at t = 0.
-      energy.kinetic  = kinetic_energy();
-      energy.external = energy.kinetic;
-      energy.update_peak();
-      observer({step, time, 0, energy, u, v});
+      if (!resumed)
+        {
+          system.initial_velocity(v);
+          system.compute_forces(time, 0, u, v, f_int, f_ext, energy.plastic);
+          compute_acceleration();
+          // The initial kinetic energy counts as external work put in at
+          // t = 0.
+          energy.kinetic  = kinetic_energy();
+          energy.external = energy.kinetic;
+          energy.update_peak();
+          observer({step, time, 0, energy, u, v});
+        }
 
       while (time < settings.end_time * (1 - 1e-12))
         {

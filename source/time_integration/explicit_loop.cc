@@ -1,9 +1,12 @@
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/timer.h>
 #include <meshfrac/core/memory_usage.h>
+#include <meshfrac/core/stop_signal.h>
 #include <meshfrac/postprocess/csv_writer.h>
 #include <meshfrac/postprocess/progress_reporter.h>
+#include <meshfrac/time_integration/checkpoint.h>
 #include <meshfrac/time_integration/explicit_loop.h>
+#include <sstream>
 
 namespace meshfrac
 {
@@ -63,20 +66,20 @@ namespace meshfrac
 
       double                   next_statistics = 0, next_output = 0;
       double                   last_output_time = -1, last_row_time = -1;
-      const DistributedVector *velocity  = nullptr;
-      const EnergyBalance     *energy    = nullptr;
+      const DistributedVector *velocity = nullptr;
+      const EnergyBalance     *energy   = nullptr;
       // The integrator's energies with the state's at the last row.
-      EnergyBalance            balance;
-      unsigned int             last_step = 0;
-      double                   last_time = 0, last_dt = 0;
+      EnergyBalance balance;
+      unsigned int  last_step = 0;
+      double        last_time = 0, last_dt = 0;
 
       const auto write_row =
         [&](const double time, const unsigned int step, const double dt) {
           const SolverColumns solver =
             hooks.solver_columns ? hooks.solver_columns() : SolverColumns();
           AssertDimension(solver.values.size(), hooks.column_names.size());
-          balance       = *energy;
-          balance.state = system.state_energy();
+          balance                 = *energy;
+          balance.state           = system.state_energy();
           std::vector<double> row = {time,
                                      double(step),
                                      dt,
@@ -106,6 +109,54 @@ namespace meshfrac
         output_timer.stop();
         output_time += output_timer.wall_time();
         last_output_time = time;
+      };
+
+      // The state that a checkpoint holds: the solver's, the system's, the
+      // integrator's and the loop's own.
+      const auto &checkpoint_settings = settings.checkpoints;
+      double      next_checkpoint     = checkpoint_settings.interval;
+      const auto  serialize           = [&](Archive &archive) {
+        if (hooks.serialize)
+          hooks.serialize(archive);
+        system.serialize(archive);
+        integrator.serialize(archive);
+        archive.section("ExplicitLoop");
+        archive &next_statistics &next_output &next_checkpoint &last_output_time
+          &last_row_time &balance &statistics &gauge_file;
+      };
+      const Checkpoints checkpoints(directory, comm);
+      if (checkpoint_settings.resume)
+        {
+          const std::string path = checkpoints.newest();
+          checkpoints.read(path, serialize);
+          if (root)
+            out << "meshfrac: resumed from checkpoint " << path
+                << " at t = " << integrator.time_reached() << " s, step "
+                << integrator.n_steps() << '\n';
+        }
+      const StopSignal stop_signal;
+      std::string      last_checkpoint;
+      Timer            checkpoint_clock;
+      // Every step: has any rank been asked to stop, or is the wall-clock
+      // checkpoint due? One reduction for both.
+      const auto stop_and_wall_clock = [&]() {
+        const double local[2] = {double(StopSignal::received()),
+                                 checkpoint_clock.wall_time()};
+        double       global[2];
+        Utilities::MPI::max(ArrayView<const double>(local, 2),
+                            comm,
+                            ArrayView<double>(global, 2));
+        return std::make_pair(int(global[0]), global[1]);
+      };
+      const auto write_checkpoint = [&](const double       time,
+                                        const unsigned int step) {
+        const std::string path =
+          checkpoints.write(time, step, serialize, hooks.checkpoint_files);
+        checkpoint_clock.restart();
+        if (root)
+          out << "meshfrac: checkpoint at t = " << time << " s, step " << step
+              << ": " << path << '\n';
+        return path;
       };
 
       const double memory_at_start =
@@ -140,6 +191,32 @@ namespace meshfrac
                             info.time_step,
                             info.energy.relative_error(),
                             last);
+            const auto [signal, wall_clock] = stop_and_wall_clock();
+            const bool due =
+              !last && ((checkpoint_settings.interval > 0 &&
+                         info.time >= next_checkpoint - slack) ||
+                        (checkpoint_settings.wall_time > 0 &&
+                         wall_clock >= checkpoint_settings.wall_time));
+            if (hooks.serialize && (due || signal != 0))
+              {
+                // The next one first: the checkpoint holds it.
+                if (checkpoint_settings.interval > 0)
+                  while (next_checkpoint <= info.time + slack)
+                    next_checkpoint += checkpoint_settings.interval;
+                last_checkpoint = write_checkpoint(info.time, info.step);
+              }
+            if (signal != 0)
+              {
+                std::ostringstream message;
+                message << "stopped by " << StopSignal::name(signal)
+                        << " at t = " << info.time << " s (step " << info.step
+                        << "); "
+                        << (hooks.serialize ?
+                              "checkpoint " + last_checkpoint +
+                                "; go on with: meshfrac --resume " + directory :
+                              "this solver writes no checkpoints");
+                throw std::runtime_error(message.str());
+              }
           });
         }
       catch (const std::exception &)
@@ -172,20 +249,19 @@ namespace meshfrac
                          const ExplicitLoopResult &result,
                          const double              n_particles)
     {
-      const double wall = result.wall_time;
-      summary.analysis  = "explicit dynamics";
-      summary.n_mpi_ranks =
-        Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD);
-      summary.steps    = result.steps;
-      summary.end_time = result.end_time;
-      summary.energies = {result.energy.kinetic,
-                          result.energy.internal,
-                          result.energy.plastic,
-                          result.energy.external,
-                          result.energy.relative_error(),
-                          result.energy.state.stored,
-                          result.energy.state.separation,
-                          result.energy.relative_account_error()};
+      const double wall   = result.wall_time;
+      summary.analysis    = "explicit dynamics";
+      summary.n_mpi_ranks = Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD);
+      summary.steps       = result.steps;
+      summary.end_time    = result.end_time;
+      summary.energies    = {result.energy.kinetic,
+                             result.energy.internal,
+                             result.energy.plastic,
+                             result.energy.external,
+                             result.energy.relative_error(),
+                             result.energy.state.stored,
+                             result.energy.state.separation,
+                             result.energy.relative_account_error()};
       summary.wall_time_s = wall;
       summary.particle_steps_per_second =
         wall > 0 ? n_particles * result.steps / wall : 0.;

@@ -325,7 +325,8 @@ main(int argc, char **argv)
     {"meshfrac",
      "",
      &meshfrac::Simulation::declare_parameters,
-     &meshfrac::Simulation::run_from_parameters},
+     &meshfrac::Simulation::run_from_parameters,
+     &meshfrac::Simulation::resume_from_parameters},
     run.error);
 
   if (dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) != 0)

@@ -21,7 +21,8 @@ namespace
     "meshfrac-detonation",
     "test",
     &meshfrac::Loading::declare_detonation_parameters,
-    &meshfrac::Loading::run_detonation};
+    &meshfrac::Loading::run_detonation,
+    {}};
 
   /// Run the program on a parameter file with @p text; log status and error.
   int

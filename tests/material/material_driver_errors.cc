@@ -26,7 +26,8 @@ namespace
       {"meshfrac-material",
        "",
        &meshfrac::Material::MaterialPointProgram::declare_parameters,
-       &meshfrac::Material::MaterialPointProgram::run},
+       &meshfrac::Material::MaterialPointProgram::run,
+       {}},
       error);
   }
 } // namespace

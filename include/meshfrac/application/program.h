@@ -21,11 +21,16 @@ namespace meshfrac
     std::function<void(dealii::ParameterHandler &)> declare_parameters;
     /// Parse, validate and run. Throws InputError on bad input.
     std::function<void(dealii::ParameterHandler &, const std::string &)> run;
+    /// Go on from the newest checkpoint of an output directory, with the
+    /// parameters of its parameters.prm (`--resume OUTPUT_DIR`); empty for
+    /// programs without checkpoints.
+    std::function<void(dealii::ParameterHandler &, const std::string &)> resume;
   };
 
   /**
    * The common entry point of all meshfrac executables: initialises MPI,
-   * handles `--print-parameters` and `--help`, reads the parameter file named
+   * handles `--print-parameters`, `--help` and (for programs with
+   * checkpoints) `--resume OUTPUT_DIR`, reads the parameter file named
    * on the command line and calls ProgramDescription::run. Every error ends
    * as one line "NAME: error: ..." on stderr (printed by rank 0) and a
    * non-zero return value; the function never lets an exception escape.

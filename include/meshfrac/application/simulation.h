@@ -22,10 +22,14 @@ namespace meshfrac
   public:
     /**
      * @p prm holds the parsed parameter file (it is written back to
-     * parameters.prm); @p parameters the validated values.
+     * parameters.prm); @p parameters the validated values. With @p resume
+     * the run goes on from the newest checkpoint in the output directory
+     * (whose parameters.prm @p prm was read from, and which stays as it
+     * is).
      */
     Simulation(const dealii::ParameterHandler &prm,
-               const Parameters               &parameters);
+               const Parameters               &parameters,
+               bool                            resume = false);
 
     /// Run; throws InputError for an option that is not available.
     void
@@ -39,6 +43,12 @@ namespace meshfrac
     static void
     run_from_parameters(dealii::ParameterHandler &prm,
                         const std::string        &filename);
+
+    /// Entry point for `meshfrac --resume OUTPUT_DIR`: @p prm holds
+    /// @p directory's parameters.prm; go on from its newest checkpoint.
+    static void
+    resume_from_parameters(dealii::ParameterHandler &prm,
+                           const std::string        &directory);
 
   private:
     /// Throw InputError for every chosen option that is not implemented yet.
@@ -61,6 +71,7 @@ namespace meshfrac
 
     const dealii::ParameterHandler &prm;
     const Parameters               &parameters;
+    const bool                      resume;
   };
 } // namespace meshfrac
 

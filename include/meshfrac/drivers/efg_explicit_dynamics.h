@@ -35,7 +35,10 @@ namespace meshfrac
      * and fills @p summary with the contract keys. A run stopped by the
      * instability guard writes a final output and statistics row, then
      * rethrows the diagnostic. Progress lines go to @p out (rank 0).
-     * Collective.
+     * Checkpoints (Output/Checkpoint interval, Checkpoint wall time) hold
+     * the triangulation, the system, the fracture and the records; with
+     * @p resume the run goes on from the newest one in @p directory (the
+     * caller has loaded the triangulation from it). Collective.
      */
     void
     run_efg_explicit_dynamics(
@@ -43,7 +46,8 @@ namespace meshfrac
       const dealii::parallel::distributed::Triangulation<3> &triangulation,
       const std::string                                     &directory,
       Postprocess::RunSummary                               &summary,
-      std::ostream                                          &out);
+      std::ostream                                          &out,
+      bool                                                   resume = false);
   } // namespace Drivers
 } // namespace meshfrac
 

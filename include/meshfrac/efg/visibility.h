@@ -5,6 +5,7 @@
 #include <deal.II/base/bounding_box.h>
 #include <deal.II/base/point.h>
 #include <deal.II/numerics/rtree.h>
+#include <meshfrac/core/archive.h>
 #include <meshfrac/geometry/geometry_parameters.h>
 #include <optional>
 #include <vector>
@@ -43,6 +44,20 @@ namespace meshfrac
       dealii::BoundingBox<dim>
       add_facet(const std::array<dealii::Point<dim>, 3> &triangle);
 
+      /// The bounding boxes of the obstacles from number @p first on (the
+      /// regions that they cut).
+      std::vector<dealii::BoundingBox<dim>>
+      boxes_from(unsigned int first) const
+      {
+        return std::vector<dealii::BoundingBox<dim>>(boxes.begin() + first,
+                                                     boxes.end());
+      }
+
+      /// Write or read the obstacles (a checkpoint); loading rebuilds the
+      /// R-tree in the order in which they were added.
+      void
+      serialize(Archive &archive);
+
       /// Number of obstacles.
       unsigned int
       n_obstacles() const
@@ -63,7 +78,7 @@ namespace meshfrac
       struct ObstaclePoint
       {
         /// The point on the obstacle.
-        dealii::Point<dim>     point;
+        dealii::Point<dim> point;
         /// The facet's unit normal; zero for a void.
         dealii::Tensor<1, dim> normal;
       };

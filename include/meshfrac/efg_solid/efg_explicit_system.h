@@ -129,6 +129,12 @@ namespace meshfrac
       TimeIntegration::StateEnergy
       state_energy() const override;
 
+      /// The points' deformation gradients, stresses, material states and
+      /// activity, the plastic and deactivation energies, the displacement
+      /// of the last compute_forces().
+      void
+      serialize(Archive &archive) override;
+
       /// The initial velocity (zero unless set_initial_velocity() was called).
       void
       initial_velocity(
@@ -176,8 +182,7 @@ namespace meshfrac
       void
       add_particle_forces(
         std::function<void(std::vector<dealii::Tensor<1, 3>> &)> forces,
-        std::function<Fracture::ParticleForceEnergy()>           energy)
-        override;
+        std::function<Fracture::ParticleForceEnergy()> energy) override;
 
       /// Sum of the cell quadrature weights on all ranks [m^3].
       double
@@ -413,9 +418,9 @@ namespace meshfrac
       /// displacements_at()).
       dealii::RTree<std::pair<dealii::BoundingBox<3>,
                               dealii::Triangulation<3>::active_cell_iterator>>
-                                                             owned_cells;
-      EFG::ParticleSet<3>                                    particle_set;
-      std::unique_ptr<EFG::NeighbourSearch<3>>               search;
+                                               owned_cells;
+      EFG::ParticleSet<3>                      particle_set;
+      std::unique_ptr<EFG::NeighbourSearch<3>> search;
       /// The integration points.
       EFG::ShapeTable<3>                       cells;
       ParticleCoefficients                     coefficients;
@@ -429,13 +434,13 @@ namespace meshfrac
       TimeIntegration::DistributedVector u_ghosted;
       /// add_particle_forces(), and their per owned particle sum.
       std::vector<std::function<void(std::vector<dealii::Tensor<1, 3>> &)>>
-                                        particle_forces;
+        particle_forces;
       /// The energies of the particle forces.
       std::vector<std::function<Fracture::ParticleForceEnergy()>>
         particle_force_energies;
       /// The stored energy of the points deactivated on this rank, at their
       /// deactivation [J].
-      double deactivated_energy = 0;
+      double                            deactivated_energy = 0;
       std::vector<dealii::Tensor<1, 3>> particle_force;
       /// Owned particles whose axial coefficient is held at zero.
       std::vector<unsigned int> constrained;

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <deal.II/base/bounding_box.h>
 #include <deal.II/numerics/rtree.h>
+#include <meshfrac/core/archive.h>
 #include <meshfrac/efg/neighbour_search.h>
 #include <meshfrac/efg/particle_set.h>
 #include <meshfrac/efg/visibility.h>
@@ -97,6 +98,10 @@ namespace meshfrac
       {
         return *particles;
       }
+
+      /// Write or read the state (a checkpoint).
+      void
+      serialize(Archive &archive);
 
     private:
       /// Is bond @p b of owned particle @p i counted on this rank?

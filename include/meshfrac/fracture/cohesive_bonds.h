@@ -5,6 +5,7 @@
 #include <deal.II/base/point.h>
 #include <deal.II/base/tensor.h>
 #include <functional>
+#include <meshfrac/core/archive.h>
 #include <meshfrac/fracture/bond_network.h>
 #include <vector>
 
@@ -113,6 +114,10 @@ namespace meshfrac
       {
         return delta_c;
       }
+
+      /// Write or read the state (a checkpoint).
+      void
+      serialize(Archive &archive);
 
     private:
       /// The traction t of the law at @p opening on the unloading line of

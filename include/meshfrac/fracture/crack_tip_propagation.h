@@ -2,13 +2,11 @@
 #define meshfrac_fracture_crack_tip_propagation_h
 
 #include <deal.II/base/point.h>
-
 #include <meshfrac/fracture/crack_tip_criterion.h>
 #include <meshfrac/fracture/crackable_body.h>
 #include <meshfrac/fracture/fracture_parameters.h>
 #include <meshfrac/fracture/mid_surface.h>
 #include <meshfrac/fracture/through_cracks.h>
-
 #include <vector>
 
 namespace meshfrac
@@ -36,7 +34,7 @@ namespace meshfrac
       };
 
       /// The wall's mid-surface, on which the tips move.
-      MidSurface                surface;
+      MidSurface surface;
       /// The cracks and notches at the start.
       std::vector<InitialCrack> cracks;
       /// The plane-stress Rayleigh speed of the material [m/s].
@@ -130,6 +128,10 @@ namespace meshfrac
         return last_largest_ratio;
       }
 
+      /// Write or read the state (a checkpoint).
+      void
+      serialize(Archive &archive);
+
     private:
       /// The points at which the faces of tip @p tip are read: per sample
       /// distance behind it along its path, the point on the side of the
@@ -144,11 +146,11 @@ namespace meshfrac
       Reading
       reading_points(unsigned int tip) const;
 
-      const CrackTipCriterion             criterion;
-      const bool                          branching;
-      const double                        half_angle;
-      const double                        speed_limit;
-      const double                        depth;
+      const CrackTipCriterion criterion;
+      const bool              branching;
+      const double            half_angle;
+      const double            speed_limit;
+      const double            depth;
       /// No crack starts this close to another [m].
       const double                        exclusion;
       ThroughCracks                       through_cracks;

@@ -129,7 +129,7 @@ namespace meshfrac
         /// Max principal value of the smoothed stress [Pa].
         double smoothed_stress = 0;
         /// Equivalent plastic strain of the quadrature points.
-        double plastic_strain  = 0;
+        double plastic_strain = 0;
       };
 
       /// The largest values over the active points of all ranks (the
@@ -175,6 +175,18 @@ namespace meshfrac
       {
         return sigma_c;
       }
+
+      /**
+       * Write or read the state of the fracture (a checkpoint): the
+       * obstacles of the visibility (the initial ones and every cut), the
+       * broken bonds, the cohesive bonds' history, the crack facets and the
+       * crack tips. Loading then rebuilds the shape functions of the body
+       * and of the attached tables near every cut, as the cuts did; the
+       * body's own state (active points, stresses) is the body's to load,
+       * after this.
+       */
+      void
+      serialize(Archive &archive);
 
     private:
       /**

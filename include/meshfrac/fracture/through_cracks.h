@@ -4,6 +4,7 @@
 #include <array>
 #include <deal.II/base/point.h>
 #include <deal.II/base/tensor.h>
+#include <meshfrac/core/archive.h>
 #include <meshfrac/fracture/mid_surface.h>
 #include <vector>
 
@@ -33,7 +34,7 @@ namespace meshfrac
       struct Tip
       {
         /// The tip's position on the mid-surface.
-        dealii::Point<3>     position;
+        dealii::Point<3> position;
         /// The tip's unit direction (tangent to the mid-surface).
         dealii::Tensor<1, 3> direction;
         /// The direction of the crack when the tip was born.
@@ -53,6 +54,14 @@ namespace meshfrac
         /// The largest angle between its direction and the initial one
         /// [rad].
         double largest_turn = 0;
+
+        /// Write or read the tip (a checkpoint).
+        void
+        serialize(Archive &archive)
+        {
+          archive &position &direction &initial_direction &path &active &born
+            &last_advance &previous_advance &grown &largest_turn;
+        }
       };
 
       /// A segment of crack: it cuts the wall between two surface points.
@@ -125,7 +134,7 @@ namespace meshfrac
       struct PathPoint
       {
         /// The point of the path.
-        dealii::Point<3>     point;
+        dealii::Point<3> point;
         /// The path's unit direction there, towards the tip.
         dealii::Tensor<1, 3> direction;
       };
@@ -168,6 +177,10 @@ namespace meshfrac
       /// segments (the union of their angular intervals; 0 on a plane).
       double
       circumferential_extent() const;
+
+      /// Write or read the state (a checkpoint).
+      void
+      serialize(Archive &archive);
 
     private:
       /// The surface coordinates (u, v) of a surface point: in-plane

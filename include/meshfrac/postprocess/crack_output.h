@@ -28,6 +28,13 @@ namespace meshfrac
             const std::vector<Fracture::CrackFacet> &facets,
             const std::vector<dealii::Tensor<1, 3>> &displacements);
 
+      /// Write or read the outputs written so far (a checkpoint).
+      void
+      serialize(Archive &archive)
+      {
+        archive &series;
+      }
+
     private:
       PatchSeries<2> series;
     };

@@ -18,9 +18,9 @@ namespace meshfrac
       /// The gauge's name (its column in gauges.csv).
       std::string name;
       /// Axial position [m], measured from the ignition end x = 0.
-      double      axial_position;
+      double axial_position;
       /// Angle around the tube axis [degrees]; 0 is the notch.
-      double      angle_degrees;
+      double angle_degrees;
     };
 
     /**
@@ -31,6 +31,12 @@ namespace meshfrac
     {
       /// The strain gauges (Output/Gauge points).
       std::vector<GaugePoint> gauge_points;
+      /// Simulated time between checkpoints [s] (Output/Checkpoint
+      /// interval; 0: none).
+      double checkpoint_interval = 0;
+      /// Wall-clock time between checkpoints [minutes] (Output/Checkpoint
+      /// wall time; 0: none).
+      double checkpoint_wall_time = 0;
 
       /// Declare subsection Output in @p prm.
       static void

@@ -5,6 +5,7 @@
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/point.h>
 #include <deal.II/base/tensor.h>
+#include <meshfrac/core/archive.h>
 #include <string>
 #include <utility>
 #include <vector>
@@ -43,6 +44,16 @@ namespace meshfrac
             const std::vector<Item> &items,
             const VectorFields      &vectors,
             const ScalarFields      &scalars);
+
+      /// Write or read the times and files written so far (a checkpoint:
+      /// a resumed run numbers its files on and rewrites NAME.pvd with
+      /// them).
+      void
+      serialize(Archive &archive)
+      {
+        archive.section("PatchSeries " + name);
+        archive &times_and_names;
+      }
 
       /// Number of outputs written.
       unsigned int

@@ -32,7 +32,7 @@ namespace meshfrac
       struct Settings
       {
         /// The end of the simulated time [s].
-        double end_time       = 0;
+        double end_time = 0;
         /// dt = this factor x ExplicitSystem::stable_time_step().
         double courant_factor = 0.5;
         /// Stop when EnergyBalance::relative_error() exceeds this.
@@ -45,13 +45,13 @@ namespace meshfrac
       struct StepInfo
       {
         /// Number of the step (0: the initial state).
-        unsigned int             step;
+        unsigned int step;
         /// The time after the step [s].
-        double                   time;
+        double time;
         /// The size of the step (0 for step 0) [s].
-        double                   time_step;
+        double time_step;
         /// The energies after the step.
-        const EnergyBalance     &energy;
+        const EnergyBalance &energy;
         /// The displacement after the step.
         const DistributedVector &displacement;
         /// The velocity after the step.
@@ -68,6 +68,22 @@ namespace meshfrac
        */
       void
       run(const std::function<void(const StepInfo &)> &observer);
+
+      /**
+       * Write or read the integrator's state after a step (a checkpoint):
+       * displacement, velocity, acceleration, forces, energies, time and
+       * step number. After loading, run() goes on from that step without
+       * recomputing the initial state.
+       */
+      void
+      serialize(Archive &archive);
+
+      /// The time reached [s].
+      double
+      time_reached() const
+      {
+        return time;
+      }
 
       /// Number of steps taken.
       unsigned int
@@ -95,6 +111,8 @@ namespace meshfrac
       EnergyBalance     energy;
       double            time = 0;
       unsigned int      step = 0;
+      /// Whether the state was loaded from a checkpoint.
+      bool resumed = false;
     };
   } // namespace TimeIntegration
 } // namespace meshfrac

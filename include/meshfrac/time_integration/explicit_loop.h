@@ -27,13 +27,26 @@ namespace meshfrac
       std::vector<double> values;
     };
 
+    /// When a run writes checkpoints, and whether it resumes from one.
+    struct CheckpointSettings
+    {
+      /// Simulated time between checkpoints [s] (0: none).
+      double interval = 0;
+      /// Wall-clock time between checkpoints [s] (0: none).
+      double wall_time = 0;
+      /// Go on from the newest checkpoint in the output directory.
+      bool resume = false;
+    };
+
     /// The settings of run_explicit_loop().
     struct ExplicitLoopSettings
     {
       /// The end of the simulated time [s].
-      double                     end_time = 0;
+      double end_time = 0;
       /// The time step and the output intervals.
       ExplicitDynamicsParameters dynamics;
+      /// Checkpoints and restart.
+      CheckpointSettings checkpoints;
     };
 
     /// What an explicit solver plugs into run_explicit_loop().
@@ -53,15 +66,23 @@ namespace meshfrac
       /// Write the solution output at a time, with the velocity.
       /// Collective.
       std::function<void(double, const DistributedVector &)> write_output;
+      /// Write or read the solver's own state besides the system's (its
+      /// records, output series, fracture) in a checkpoint; called before
+      /// ExplicitSystem::serialize(). Empty: the solver writes no
+      /// checkpoints. Collective.
+      std::function<void(Archive &)> serialize;
+      /// Write further files of a checkpoint (the triangulation) into the
+      /// directory given. May be empty. Collective.
+      std::function<void(const std::string &)> checkpoint_files;
     };
 
     /// The state at the end of run_explicit_loop().
     struct ExplicitLoopResult
     {
       /// Number of time steps taken.
-      unsigned int  steps    = 0;
+      unsigned int steps = 0;
       /// The simulated time reached [s].
-      double        end_time = 0;
+      double end_time = 0;
       /// The energies at the end, with the state's of the last row.
       EnergyBalance energy;
       /// Wall time of the time loop [s].
@@ -86,18 +107,26 @@ namespace meshfrac
      * stored_energy, separation_energy, energy_account_error (the
      * independent account, ExplicitSystem::state_energy()), then the
      * solver's columns) and gauges.csv in @p directory at every
-     * Statistics interval and at the last step; the solution output at step 0, every Output
-     * interval and the last step; progress lines on @p out. When the
-     * integrator's instability guard stops the run, the state at which it
+     * Statistics interval and at the last step; the solution output at step 0,
+     * every Output interval and the last step; progress lines on @p out. When
+     * the integrator's instability guard stops the run, the state at which it
      * stopped gets a final row and output before the diagnostic is
-     * rethrown. Collective.
+     * rethrown.
+     *
+     * Checkpoints (Checkpoints) are written every Checkpoint interval of
+     * simulated time and every Checkpoint wall time of wall clock, each
+     * announced by a line on @p out; with CheckpointSettings::resume the run
+     * goes on from the newest one, appending to the csv files. On SIGTERM or
+     * SIGINT (StopSignal) the run finishes its step, writes a checkpoint, a
+     * final row and output, and throws a std::runtime_error that says how to
+     * resume. Collective.
      */
     ExplicitLoopResult
     run_explicit_loop(ExplicitSystem             &system,
                       const ExplicitLoopSettings &settings,
-                      const std::string       &directory,
-                      const ExplicitLoopHooks &hooks,
-                      std::ostream            &out);
+                      const std::string          &directory,
+                      const ExplicitLoopHooks    &hooks,
+                      std::ostream               &out);
 
     /**
      * The summary of an explicit run: analysis, n_mpi_ranks, steps,

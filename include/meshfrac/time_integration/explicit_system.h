@@ -2,7 +2,8 @@
 #define meshfrac_solvers_explicit_system_h
 
 #include <deal.II/lac/la_parallel_vector.h>
-
+#include <meshfrac/core/archive.h>
+#include <meshfrac/core/input_error.h>
 #include <meshfrac/time_integration/energy_balance.h>
 
 namespace meshfrac
@@ -72,6 +73,20 @@ namespace meshfrac
        */
       virtual StateEnergy
       state_energy() const = 0;
+
+      /**
+       * Write or read the state that the system carries from step to step
+       * (a checkpoint: material history, failed points, the displacement of
+       * the last compute_forces()); the integrator's vectors are the
+       * integrator's. The default, for systems that do not support
+       * checkpoints, throws an InputError.
+       */
+      virtual void
+      serialize(Archive &archive)
+      {
+        (void)archive;
+        throw InputError("checkpoints are not available for this solver");
+      }
     };
   } // namespace TimeIntegration
 } // namespace meshfrac
