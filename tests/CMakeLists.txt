@@ -44,8 +44,9 @@ macro(meshfrac_pickup_tests)
   endif()
 endmacro()
 
-# One folder per subsystem, as the library's (doc/architecture.md).
+# One folder per subsystem, as the library's (doc/architecture.md), and the
+# scripts' tests.
 foreach(_folder geometry efg material loading fracture time_integration
-                efg_solid shell application)
+                efg_solid shell application scripts)
   add_subdirectory(${_folder})
 endforeach()

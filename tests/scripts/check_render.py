@@ -1,0 +1,58 @@
+#!/usr/bin/python3
+"""ctest of scripts/render.py (tests/scripts/CMakeLists.txt).
+
+Usage: check_render.py SOURCE_DIR OUTPUT_DIR WIDTH HEIGHT FRAMES
+
+Exits 77 (ctest: skipped), saying so, where ParaView's Python module is not
+installed. Otherwise checks that render.py refuses a missing directory with
+one line and exit status 1, then renders OUTPUT_DIR at WIDTHxHEIGHT and
+checks render/index.json: FRAMES frames, each PNG of exactly WIDTHxHEIGHT
+pixels and not of one colour (the structure is drawn: more than 1% of the
+pixels differ from the white background), and the GIF with FRAMES frames of
+the same size.
+"""
+import importlib.util
+import json
+import os
+import subprocess
+import sys
+
+from PIL import Image
+
+source, directory, width, height, n_frames = sys.argv[1:6]
+size, n_frames = (int(width), int(height)), int(n_frames)
+if importlib.util.find_spec("paraview") is None:
+    print("check_render: skipped: ParaView's Python module is not installed "
+          "(apt-get install paraview python3-paraview xvfb)")
+    sys.exit(77)
+script = os.path.join(source, "scripts", "render.py")
+
+
+def check(condition, message):
+    print(("ok: " if condition else "FAILED: ") + message)
+    if not condition:
+        sys.exit(1)
+
+
+bad = subprocess.run([sys.executable, script, directory + "/missing"],
+                     capture_output=True, text=True)
+check(bad.returncode == 1 and len(bad.stderr.strip().splitlines()) == 1
+      and "error" in bad.stderr,
+      "a missing directory: exit status 1, one line: " + bad.stderr.strip())
+
+subprocess.run([sys.executable, script, directory, "--size",
+                "%dx%d" % size], check=True)
+index = json.load(open(os.path.join(directory, "render", "index.json")))
+check(len(index["frames"]) == n_frames,
+      "%d frames (expected %d)" % (len(index["frames"]), n_frames))
+for frame in index["frames"]:
+    image = Image.open(os.path.join(directory, "render", frame["file"]))
+    check(image.size == size, "%s is %dx%d" % (frame["file"], *image.size))
+    pixels = list(image.convert("L").getdata())
+    drawn = sum(1 for p in pixels if p < 250) / len(pixels)
+    check(drawn > 0.01, "%s: %.1f%% of the pixels drawn"
+          % (frame["file"], 100 * drawn))
+animation = Image.open(os.path.join(directory, "render", index["animation"]))
+check(animation.size == size and animation.n_frames == n_frames,
+      "%s: %d frames of %dx%d" % (index["animation"], animation.n_frames,
+                                  *animation.size))
