@@ -23,13 +23,15 @@ broken, else effective_stress. The colour range is the field's range over
 all frames. Default size 1280x720.
 
 Needs ParaView's Python module (Debian: paraview, python3-paraview) and an
-X display: without DISPLAY the script runs itself again under xvfb-run -a
-(Debian: xvfb). It runs under /usr/bin/python3 or pvpython.
+X display: without DISPLAY the script starts a virtual one (Xvfb, Debian:
+xvfb) and runs itself again on it. It runs under /usr/bin/python3 or
+pvpython.
 """
 import argparse
 import importlib.util
 import json
 import os
+import random
 import shutil
 import subprocess
 import sys
@@ -38,6 +40,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from meshfrac_output import fail, read_prm, require_output  # noqa: E402
 
 PROGRAM = "render.py"
+ATTEMPTS = 8
 # name -> (scale, colour-bar title, colour map)
 FIELDS = {
     "effective_stress": (1e-6, "von Mises stress [MPa]", "Turbo"),
@@ -48,7 +51,6 @@ FIELDS = {
                                   "Inferno (matplotlib)"),
     "temperature": (1.0, "temperature [K]", "Turbo"),
 }
-XVFB_MARK = "MESHFRAC_RENDER_UNDER_XVFB"
 
 
 def arguments():
@@ -83,21 +85,73 @@ def arguments():
 
 
 def ensure_display():
-    """Run this script again under xvfb-run if there is no X display."""
+    """Without an X display, run this script again on a virtual one (Xvfb)
+    and exit with its status."""
     if importlib.util.find_spec("paraview") is None:
         fail(PROGRAM, "ParaView's Python module is not installed (Debian: "
              "apt-get install paraview python3-paraview xvfb, or bash "
              "scripts/install_dependencies.sh)")
-    if os.environ.get("DISPLAY") or os.environ.get(XVFB_MARK):
+    if os.environ.get("DISPLAY"):
         return
-    xvfb = shutil.which("xvfb-run")
-    if not xvfb:
-        fail(PROGRAM, "no X display (DISPLAY is unset) and no xvfb-run "
+    if not shutil.which("Xvfb"):
+        fail(PROGRAM, "no X display (DISPLAY is unset) and no Xvfb "
              "(apt-get install xvfb)")
-    os.environ[XVFB_MARK] = "1"
-    command = [xvfb, "-a", "-s", "-screen 0 1920x1080x24", sys.executable,
-               os.path.abspath(__file__)] + sys.argv[1:]
-    sys.exit(subprocess.call(command))
+    server, display = start_xvfb()
+    try:
+        # VTK aborts the process when the server refuses a connection, which
+        # some virtual machines' X servers do at random (a third of the
+        # connections on the machine this was written on): run again.
+        for attempt in range(ATTEMPTS):
+            run = subprocess.run(
+                [sys.executable, os.path.abspath(__file__)] + sys.argv[1:],
+                env=dict(os.environ, DISPLAY=display),
+                stderr=subprocess.PIPE, text=True)
+            if run.returncode in (0, 1, 2):
+                break
+    finally:
+        server.terminate()
+        server.wait()
+    sys.stderr.write(run.stderr if run.returncode in (0, 1, 2) else
+                     "%s: error: the renderer failed %d times on Xvfb %s; "
+                     "the last time with:\n%s" % (PROGRAM, ATTEMPTS, display,
+                                                  run.stderr[-2000:]))
+    sys.exit(run.returncode)
+
+
+def start_xvfb():
+    """An Xvfb server on a display number that no other server uses, and
+    its DISPLAY. Not xvfb-run -a: it looks only for lock files in this
+    machine's /tmp, while the abstract sockets of X servers in other
+    containers on the same network namespace (/proc/net/unix) take the
+    same numbers, and a client would connect to those."""
+    def used():
+        names = set(os.listdir("/tmp/.X11-unix")) \
+            if os.path.isdir("/tmp/.X11-unix") else set()
+        try:
+            with open("/proc/net/unix") as f:
+                names |= {line.split()[-1].rsplit("/", 1)[-1]
+                          for line in f if ".X11-unix/X" in line}
+        except OSError:
+            pass
+        return names
+    for attempt in range(5):
+        taken = used()
+        number = next(n for n in range(random.randrange(200, 30000), 60000)
+                      if "X%d" % n not in taken
+                      and not os.path.exists("/tmp/.X%d-lock" % n))
+        read, write = os.pipe()
+        server = subprocess.Popen(
+            ["Xvfb", ":%d" % number, "-displayfd", str(write), "-screen", "0",
+             "1920x1080x24", "-nolisten", "tcp"], pass_fds=(write,),
+            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        os.close(write)
+        with os.fdopen(read) as ready:
+            started = ready.readline().strip() == str(number)
+        if started:
+            return server, ":%d" % number
+        server.kill()
+        server.wait()
+    fail(PROGRAM, "Xvfb did not start (5 display numbers tried)")
 
 
 def camera_target(prm):
@@ -154,6 +208,7 @@ def main():
 
     view = pv.CreateView("RenderView")
     view.ViewSize = args.size
+    view.UseColorPaletteForBackground = 0
     view.Background = [1, 1, 1]
     view.OrientationAxesVisibility = 1
     view.OrientationAxesLabelColor = [0, 0, 0]
@@ -177,6 +232,8 @@ def main():
     bar.Title = title
     bar.ComponentTitle = ""
     bar.TitleColor = bar.LabelColor = [0, 0, 0]
+    bar.Orientation = "Horizontal"
+    bar.WindowLocation = "Lower Center"
     bar.Visibility = 1
 
     crack_file = os.path.join(directory, "crack.pvd")
@@ -194,7 +251,7 @@ def main():
     label_display = pv.Show(label, view)
     label_display.WindowLocation = "Upper Left Corner"
     label_display.Color = [0, 0, 0]
-    label_display.FontSize = max(8, args.size[1] // 40)
+    label_display.FontSize = max(10, args.size[1] // 30)
 
     focus, direction, width = camera_target(prm)
     norm = sum(d * d for d in direction) ** 0.5
