@@ -200,16 +200,18 @@ def main():
         right.legend(fontsize=8)
         figure.tight_layout()
         energy = figure_tag(figure)
-        figure, (left, right) = plt.subplots(1, 2, figsize=(12, 3.5))
-        left.plot(t, statistics["broken_bonds"])
-        left.set_xlabel("time [us]")
-        left.set_ylabel("broken bonds")
-        right.step(t, statistics["fragments"], where="post")
-        right.set_xlabel("time [us]")
-        right.set_ylabel("fragments")
-        figure.tight_layout()
         sections.append(("Energy balance", energy))
-        sections.append(("Broken bonds and fragments", figure_tag(figure)))
+        counts = [n for n in ("broken_bonds", "fragments") if n in statistics]
+        if counts:
+            figure, axes = plt.subplots(1, len(counts), figsize=(12, 3.5),
+                                        squeeze=False)
+            for axis, name in zip(axes[0], counts):
+                axis.step(t, statistics[name], where="post")
+                axis.set_xlabel("time [us]")
+                axis.set_ylabel(name.replace("_", " "))
+            figure.tight_layout()
+            sections.append(("Broken bonds and fragments",
+                             figure_tag(figure)))
     else:
         sections.append(("Energy balance", "<p>No time history "
                          "(statistics.csv with more than one row).</p>"))
