@@ -244,7 +244,7 @@ def main():
         crack_warped.ScaleFactor = args.warp
         crack_display = pv.Show(crack_warped, view)
         crack_display.SetRepresentationType("Surface")
-        pv.ColorBy(crack_display, None)
+        crack_display.ColorArrayName = ["POINTS", ""]
         crack_display.AmbientColor = crack_display.DiffuseColor = [0, 0, 0]
 
     label = pv.Text()
