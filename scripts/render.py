@@ -226,6 +226,8 @@ def main():
     pv.ColorBy(display, ("POINTS", title))
     lut = pv.GetColorTransferFunction(title)
     lut.ApplyPreset(colour_map, True)
+    if colour_map.startswith("Inferno"):
+        lut.InvertTransferFunction()  # intact (0) light, broken dark
     lut.RescaleTransferFunction(low, high)
     lut.AutomaticRescaleRangeMode = "Never"
     bar = pv.GetScalarBar(lut, view)
