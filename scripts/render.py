@@ -68,11 +68,12 @@ def arguments():
         fail(PROGRAM, "%s has no solution.pvd (a run with End time = 0 "
              "writes none)" % args.directory)
     try:
-        args.size = [int(n) for n in args.size.lower().split("x")]
-        assert len(args.size) == 2 and min(args.size) >= 16
+        size = [int(n) for n in args.size.lower().split("x")]
+        assert len(size) == 2 and min(size) >= 16
     except (ValueError, AssertionError):
         fail(PROGRAM, "--size %s: expected WIDTHxHEIGHT, e.g. 1280x720"
              % args.size)
+    args.size = size
     try:
         args.times = ([float(t) for t in args.times.split(",")]
                       if args.times else None)
@@ -265,6 +266,9 @@ def main():
 
     out = os.path.join(directory, "render")
     os.makedirs(out, exist_ok=True)
+    for name in os.listdir(out):  # the frames of an earlier render
+        if name.startswith(field + "_") and name.endswith(".png"):
+            os.remove(os.path.join(out, name))
     method = prm.get("Solver/Method", "EFG")
     frames = []
     for k, t in enumerate(times):
