@@ -13,14 +13,16 @@ OUTPUT_DIR/render/
                   output time of solution.pvd, or at the output times
                   nearest to the chosen times T1,T2,... [s]; coloured by
                   FIELD, the crack facets in black, the camera on the notch
-                  (on the middle of the tube without a notch);
+                  (on the middle of the tube without a notch); the field's
+                  frames of an earlier render are removed first;
   FIELD.gif       the animation of these frames (and FIELD.mp4 with --mp4,
                   through ffmpeg);
   index.json      the field, its colour range, and the time of every frame.
 FIELD is one of effective_stress, max_principal_stress, damage,
 equivalent_plastic_strain, temperature; by default damage if any bond has
 broken, else effective_stress. The colour range is the field's range over
-all frames. Default size 1280x720.
+all frames; damage and plastic strain are drawn light where 0. Default
+size 1280x720. Bad input stops it with one line and exit status 1.
 
 Needs ParaView's Python module (Debian: paraview, python3-paraview) and an
 X display: without DISPLAY the script starts a virtual one (Xvfb, Debian:
