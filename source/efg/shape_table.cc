@@ -5,6 +5,9 @@
 #include <deal.II/fe/fe_nothing.h>
 #include <deal.II/fe/fe_values.h>
 #include <deal.II/fe/mapping_q1.h>
+#if defined(__GLIBC__)
+#  include <malloc.h>
+#endif
 #include <meshfrac/efg/box_around.h>
 #include <meshfrac/efg/shape_table.h>
 
@@ -176,6 +179,12 @@ namespace meshfrac
                              }));
         }
       rebuild(recompute);
+#if defined(__GLIBC__)
+      // rebuild() builds the table anew beside the old one and frees the
+      // old: give the freed memory back to the system, so that a run's
+      // resident memory does not grow by a table per crack increment.
+      malloc_trim(0);
+#endif
       return std::count(recompute.begin(), recompute.end(), true);
     }
 
