@@ -1,3 +1,5 @@
+#include <meshfrac/core/input_error.h>
+#include <meshfrac/core/parameter_file.h>
 #include <meshfrac/time_integration/explicit_dynamics_parameters.h>
 
 namespace meshfrac
@@ -13,12 +15,12 @@ namespace meshfrac
         prm.declare_entry(
           "Courant factor",
           "0.5",
-          Double(0, 4),
+          Double(),
           "Time step = Courant factor x (smallest particle spacing, the "
           "shortest edge of a background cell) / (dilatational wave speed), "
-          "re-evaluated every step from the material state. The estimate is "
-          "conservative for the smooth MLS functions (runs were stable at 1); "
-          "above 1 the energy guard is what stops an unstable run.");
+          "re-evaluated every step from the material state; in (0, 1]. The "
+          "estimate is conservative for the smooth MLS functions (runs were "
+          "stable at 1).");
         prm.declare_entry(
           "Energy error limit",
           "0.05",
@@ -61,6 +63,11 @@ namespace meshfrac
         progress_interval   = prm.get_double("Progress interval");
       }
       prm.leave_subsection();
+      require_input(courant_factor > 0 && courant_factor <= 1,
+                    describe_entry("Explicit dynamics/Courant factor",
+                                   courant_factor) +
+                      " must lie in (0, 1] (beyond the stable step estimate "
+                      "the run is unstable)");
     }
   } // namespace TimeIntegration
 } // namespace meshfrac

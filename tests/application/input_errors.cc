@@ -4,49 +4,20 @@
 // errors), and leaves no output directory behind. --print-parameters exits 0
 // and prints a parameter file that reads back to the defaults.
 
+#include "application/meshfrac_process.h"
 #include "tests.h"
 
-#include <cstdlib>
 #include <deal.II/base/parameter_handler.h>
 #include <filesystem>
 #include <fstream>
 #include <meshfrac/application/simulation.h>
 #include <sstream>
-#include <sys/wait.h>
 
 namespace
 {
-  struct Result
-  {
-    int                      status;
-    std::vector<std::string> stderr_lines;
-    std::string              stdout_text;
-  };
-
-  std::string
-  read_file(const std::string &name)
-  {
-    std::ifstream     in(name);
-    std::stringstream text;
-    text << in.rdbuf();
-    return text.str();
-  }
-
-  Result
-  run_meshfrac(const std::string &argument)
-  {
-    const std::string command = std::string(MESHFRAC_BINARY_DIR) +
-                                "/meshfrac " + argument +
-                                " > stdout.txt 2> stderr.txt";
-    const int raw = std::system(command.c_str());
-    Result    result{WIFEXITED(raw) ? WEXITSTATUS(raw) : -1,
-                  {},
-                  read_file("stdout.txt")};
-    std::istringstream lines(read_file("stderr.txt"));
-    for (std::string line; std::getline(lines, line);)
-      result.stderr_lines.push_back(line);
-    return result;
-  }
+  using meshfrac_test::read_file;
+  using meshfrac_test::run_meshfrac;
+  using Result = meshfrac_test::ProcessResult;
 
   void
   check_bad_input(meshfrac_test::Log &log,
@@ -192,6 +163,21 @@ main(int argc, char **argv)
                     mesh_only,
                   "EFG/Support factor = 0.5 must be larger than 1");
 
+  // The time step (rejected when the parameters are read): above 1 the
+  // step exceeds the stable estimate.
+  check_bad_input(log,
+                  "courant_above_one",
+                  "subsection Explicit dynamics\n  set Courant factor = 2\n"
+                  "end\n" +
+                    mesh_only,
+                  "Explicit dynamics/Courant factor = 2 must lie in (0, 1]");
+  check_bad_input(log,
+                  "zero_courant",
+                  "subsection Explicit dynamics\n  set Courant factor = 0\n"
+                  "end\n" +
+                    mesh_only,
+                  "Explicit dynamics/Courant factor = 0 must lie in (0, 1]");
+
   // Bad pressure tables, found when the run's load is set up (after the
   // output directory exists: the run removes the directory it created).
   const std::string short_run =
@@ -255,6 +241,22 @@ main(int argc, char **argv)
     log.check(result.status == 0 && result.stderr_lines.empty() &&
                 std::filesystem::exists("out_crlf/summary.json"),
               "a CRLF parameter file runs");
+  }
+
+  // A gauge in the notch is valid: it reads the middle of the ligament
+  // under the notch (short_run's notch is at x = 0.01, angle 0).
+  {
+    std::ofstream("gauge_in_notch.prm")
+      << "set Output directory = out_gauge_in_notch\n"
+      << short_run
+      << "subsection Output\n  set Gauge points = notch:0.01:0\nend\n";
+    std::filesystem::remove_all("out_gauge_in_notch");
+    const Result result = run_meshfrac("gauge_in_notch.prm");
+    log << "gauge in the notch: exit status " << result.status << '\n';
+    log.check(result.status == 0 && result.stderr_lines.empty() &&
+                read_file("out_gauge_in_notch/summary.json")
+                    .find("\"notch\"") != std::string::npos,
+              "a gauge in the notch runs and is reported");
   }
 
   // A missing file.

@@ -13,7 +13,8 @@ namespace meshfrac
      */
     struct ExplicitDynamicsParameters
     {
-      /// dt = Courant factor x min(h) / c_d (doc/theory.md section 1.4).
+      /// dt = Courant factor x min(h) / c_d (doc/theory.md section 1.4), in
+      /// (0, 1].
       double courant_factor = 0.5;
       /// The run stops when the relative energy balance error exceeds this.
       double energy_error_limit = 0.05;
@@ -29,7 +30,8 @@ namespace meshfrac
       static void
       declare(dealii::ParameterHandler &prm);
 
-      /// Read the values from @p prm.
+      /// Read the values from @p prm; a Courant factor outside (0, 1] is
+      /// an InputError naming the entry.
       void
       parse(dealii::ParameterHandler &prm);
     };
