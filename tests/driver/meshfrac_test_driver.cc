@@ -154,22 +154,6 @@ namespace
     return result;
   }
 
-  /**
-   * Whether the parameter file asks, by the comment line
-   * "# compare: error line without decimal numbers", that the decimal
-   * numbers of its error line are not compared (the energies of a diverging
-   * run amplify round-off); integers such as the step stay.
-   */
-  bool
-  error_numbers_masked(const std::string &prm_file)
-  {
-    std::ifstream in(prm_file);
-    for (std::string line; std::getline(in, line);)
-      if (line == "# compare: error line without decimal numbers")
-        return true;
-    return false;
-  }
-
   /// The text after "# check: " of every check line of @p prm_file.
   std::vector<std::string>
   check_lines(const std::string &prm_file)
@@ -339,14 +323,7 @@ main(int argc, char **argv)
                     std::filesystem::path(prm_file).parent_path().string() +
                       "/",
                     "");
-      std::string shown = run.error;
-      if (error_numbers_masked(prm_file))
-        shown = std::regex_replace(
-          shown,
-          std::regex(
-            R"([-+]?[0-9]*\.[0-9]+([eE][-+]?[0-9]+)?|[-+]?[0-9]+[eE][-+]?[0-9]+)"),
-          "x");
-      out << shown << '\n';
+      out << run.error << '\n';
     }
   if (run.status == 0)
     {

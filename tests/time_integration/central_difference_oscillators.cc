@@ -18,110 +18,15 @@
 // must stop with the instability diagnostic.
 
 #include "tests.h"
+#include "time_integration/oscillators.h"
 
 #include <cmath>
-#include <deal.II/base/index_set.h>
 #include <deal.II/base/mpi.h>
 #include <meshfrac/time_integration/central_difference.h>
 
 using namespace dealii;
 using namespace meshfrac::TimeIntegration;
-
-namespace
-{
-  /// n oscillators: mass 1 + i/n, stiffness (1 + i)^2, force 1 + i (SI units).
-  class Oscillators : public ExplicitSystem
-  {
-  public:
-    explicit Oscillators(const unsigned int n)
-      : n(n)
-    {
-      const unsigned int ranks =
-        Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD);
-      const unsigned int rank =
-        Utilities::MPI::this_mpi_process(MPI_COMM_WORLD);
-      owned = IndexSet(n);
-      owned.add_range(rank * n / ranks, (rank + 1) * n / ranks);
-      initialize_vector(mass);
-      for (const auto i : owned)
-        mass[i] = this->mass_of(i);
-    }
-
-    double
-    mass_of(const unsigned int i) const
-    {
-      return 1 + double(i) / n;
-    }
-    double
-    stiffness_of(const unsigned int i) const
-    {
-      return (1. + i) * (1. + i);
-    }
-    double
-    force_of(const unsigned int i) const
-    {
-      return 1. + i;
-    }
-    double
-    omega_of(const unsigned int i) const
-    {
-      return std::sqrt(stiffness_of(i) / mass_of(i));
-    }
-
-    void
-    initialize_vector(DistributedVector &vector) const override
-    {
-      vector.reinit(owned, MPI_COMM_WORLD);
-    }
-    const DistributedVector &
-    lumped_mass() const override
-    {
-      return mass;
-    }
-    void
-    compute_forces(const double,
-                   const double,
-                   const DistributedVector &u,
-                   const DistributedVector &,
-                   DistributedVector &f_int,
-                   DistributedVector &f_ext,
-                   double            &plastic_work) override
-    {
-      for (const auto i : owned)
-        {
-          f_int[i] = stiffness_of(i) * u[i];
-          f_ext[i] = force_of(i);
-        }
-      plastic_work = 0;
-      displacement = u;
-    }
-    /// The springs' energy k u^2 / 2 at the last compute_forces().
-    meshfrac::TimeIntegration::StateEnergy
-    state_energy() const override
-    {
-      double local = 0;
-      for (const auto i : owned)
-        local += 0.5 * stiffness_of(i) * displacement[i] * displacement[i];
-      return {Utilities::MPI::sum(local, MPI_COMM_WORLD), 0.};
-    }
-    void
-    apply_constraints(DistributedVector &) const override
-    {
-    }
-    double
-    stable_time_step() const override
-    {
-      double largest = 0;
-      for (unsigned int i = 0; i < n; ++i)
-        largest = std::max(largest, omega_of(i));
-      return 2 / largest;
-    }
-
-    const unsigned int n;
-    IndexSet           owned;
-    DistributedVector  mass, displacement;
-  };
-} // namespace
+using meshfrac_test::Oscillators;
 
 int
 main(int argc, char **argv)
