@@ -1,3 +1,4 @@
+#include <cmath>
 #include <meshfrac/core/input_error.h>
 #include <meshfrac/core/parameter_file.h>
 #include <meshfrac/geometry/geometry_parameters.h>
@@ -183,6 +184,20 @@ namespace meshfrac
         show("Wall thickness", wall_thickness) +
           " must be smaller than half of Geometry/Outer diameter = " +
           format_number(outer_diameter));
+      // The cells are at least about Cell size long and wide, so the mesh
+      // has at most about this many (before notch refinement); beyond the
+      // bound it would not fit in memory and its cell counts overflow.
+      const double max_cells = 1e8;
+      const double cells = tube_length / cell_size * 2 * M_PI * outer_radius() /
+                           cell_size * cells_through_thickness;
+      require_input(cells <= max_cells,
+                    show("Mesh/Cell size", cell_size) + " gives up to " +
+                      format_number(cells) + " cells (" +
+                      show("Tube length", tube_length) + ", " +
+                      show("Outer diameter", outer_diameter) + ", " +
+                      std::to_string(cells_through_thickness) +
+                      " through the wall), more than " +
+                      format_number(max_cells));
       require_input(far_field_cell_size == 0 ||
                       far_field_cell_size >= cell_size,
                     show("Mesh/Far-field cell size", far_field_cell_size) +

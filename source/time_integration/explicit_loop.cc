@@ -1,6 +1,8 @@
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/timer.h>
+#include <meshfrac/core/input_error.h>
 #include <meshfrac/core/memory_usage.h>
+#include <meshfrac/core/parameter_file.h>
 #include <meshfrac/postprocess/csv_writer.h>
 #include <meshfrac/postprocess/progress_reporter.h>
 #include <meshfrac/time_integration/explicit_loop.h>
@@ -22,6 +24,19 @@ namespace meshfrac
       const bool     root     = Utilities::MPI::this_mpi_process(comm) == 0;
       const double   end_time = settings.end_time;
       const auto    &dynamics = settings.dynamics;
+
+      // A degenerate input (a cell edge or a wave speed many orders off)
+      // asks for a run that never ends: bad input, not a run to wait for.
+      const double first_step =
+        dynamics.courant_factor * system.stable_time_step();
+      const double max_steps = 1e9;
+      require_input(end_time / first_step <= max_steps,
+                    describe_entry("Solver/End time", end_time) +
+                      " needs about " + format_number(end_time / first_step) +
+                      " time steps of " + format_number(first_step) +
+                      " s (Explicit dynamics/Courant factor x the stable "
+                      "step of the mesh and the material), more than " +
+                      format_number(max_steps));
 
       std::vector<std::string> columns = {"time",
                                           "step",

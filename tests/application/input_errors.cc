@@ -208,6 +208,21 @@ main(int argc, char **argv)
                   table_input("table_negative", "1 -3e5 1e5"),
                   "line 5: the pressures are absolute and must not be "
                   "negative");
+
+  // Runs beyond any machine: a mesh of more than 10^8 cells, an end time
+  // that needs more than 10^9 steps (a density of 1e-20 kg/m^3 gives a
+  // wave speed of 3e15 m/s and steps of 1e-19 s).
+  check_bad_input(log,
+                  "huge_mesh",
+                  "subsection Geometry\n  subsection Mesh\n"
+                  "    set Cell size = 1e-7\n  end\nend\n" +
+                    mesh_only,
+                  "Geometry/Mesh/Cell size = 1e-07 gives up to");
+  check_bad_input(log,
+                  "too_many_steps",
+                  short_run + "subsection Material\n  set Density = 1e-20\n"
+                              "end\n",
+                  "Solver/End time = 2e-08 needs about");
   check_bad_input(log,
                   "output_directory",
                   "set Output directory = /proc/meshfrac_forbidden\n",

@@ -90,7 +90,9 @@ namespace meshfrac
      * interval and the last step; progress lines on @p out. When the
      * integrator's instability guard stops the run, the state at which it
      * stopped gets a final row and output before the diagnostic is
-     * rethrown. Collective.
+     * rethrown. An end time that needs more than 10^9 steps of the first
+     * step size (a degenerate mesh or material) is an InputError, thrown
+     * before anything is written. Collective.
      */
     ExplicitLoopResult
     run_explicit_loop(ExplicitSystem             &system,
