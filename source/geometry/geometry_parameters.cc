@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 #include <meshfrac/core/input_error.h>
 #include <meshfrac/core/parameter_file.h>
@@ -205,6 +206,19 @@ namespace meshfrac
       require_input(cell_size < tube_length,
                     show("Mesh/Cell size", cell_size) +
                       " must be smaller than Geometry/Tube length");
+      // gmsh merges points closer than about 1e-8 of the model's size
+      // (Geometry.Tolerance) and then fails inside its OpenMP meshing, where
+      // its exception cannot be caught: a notch width or depth of 1e-9 m on
+      // a 40 mm tube aborts the program. The features stay well above that.
+      const double smallest = 1e-6 * std::max(tube_length, outer_diameter);
+      const auto   require_resolved = [smallest](const std::string &what,
+                                               const double       value) {
+        require_input(value >= smallest,
+                      what + " must be at least 1e-6 of the tube's size (" +
+                        format_number(smallest) +
+                        " m: gmsh merges closer points)");
+      };
+      require_resolved(show("Wall thickness", wall_thickness), wall_thickness);
       require_input(notch_length >= 0,
                     show("Notch length", notch_length) +
                       " must not be negative");
@@ -224,6 +238,14 @@ namespace meshfrac
           " must be smaller than Geometry/Wall thickness (the notch "
           "would cut through the wall)");
       require_positive("Notch width", notch_width);
+      require_resolved(show("Notch length", notch_length), notch_length);
+      require_resolved(show("Notch depth", notch_depth), notch_depth);
+      require_resolved(show("Notch width", notch_width), notch_width);
+      require_resolved(show("Notch depth", notch_depth) +
+                         ": the ligament under the notch (Wall thickness - "
+                         "Notch depth = " +
+                         format_number(wall_thickness - notch_depth) + " m)",
+                       wall_thickness - notch_depth);
       require_input(notch_width < notch_bottom_radius(),
                     show("Notch width", notch_width) +
                       " must be smaller than the radius of the notch bottom");

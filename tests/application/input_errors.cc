@@ -83,6 +83,12 @@ main(int argc, char **argv)
       mesh_only,
     "Geometry/Notch axial position = 0.905: the notch (length 0.0254) must lie inside the tube");
   check_bad_input(log,
+                  "notch_unresolved",
+                  "subsection Geometry\n  set Notch width = 1e-9\nend\n" +
+                    mesh_only,
+                  "Geometry/Notch width = 1e-09 must be at least 1e-6 of the "
+                  "tube's size");
+  check_bad_input(log,
                   "zero_thickness",
                   "subsection Geometry\n  set Wall thickness = 0\nend\n" +
                     mesh_only,
@@ -268,10 +274,11 @@ main(int argc, char **argv)
     std::filesystem::remove_all("out_gauge_in_notch");
     const Result result = run_meshfrac("gauge_in_notch.prm");
     log << "gauge in the notch: exit status " << result.status << '\n';
+    const std::string gauges = read_file("out_gauge_in_notch/gauges.csv");
     log.check(result.status == 0 && result.stderr_lines.empty() &&
-                read_file("out_gauge_in_notch/summary.json")
-                    .find("\"notch\"") != std::string::npos,
-              "a gauge in the notch runs and is reported");
+                std::filesystem::exists("out_gauge_in_notch/summary.json") &&
+                gauges.substr(0, gauges.find('\n')) == "time,notch",
+              "a gauge in the notch runs and has its column in gauges.csv");
   }
 
   // A missing file.
