@@ -1,3 +1,5 @@
+#include <algorithm>
+#include <cmath>
 #include <meshfrac/core/input_error.h>
 #include <meshfrac/core/parameter_file.h>
 #include <meshfrac/geometry/geometry_parameters.h>
@@ -183,6 +185,20 @@ namespace meshfrac
         show("Wall thickness", wall_thickness) +
           " must be smaller than half of Geometry/Outer diameter = " +
           format_number(outer_diameter));
+      // The cells are at least about Cell size long and wide, so the mesh
+      // has at most about this many (before notch refinement); beyond the
+      // bound it would not fit in memory and its cell counts overflow.
+      const double max_cells = 1e8;
+      const double cells = tube_length / cell_size * 2 * M_PI * outer_radius() /
+                           cell_size * cells_through_thickness;
+      require_input(cells <= max_cells,
+                    show("Mesh/Cell size", cell_size) + " gives up to " +
+                      format_number(cells) + " cells (" +
+                      show("Tube length", tube_length) + ", " +
+                      show("Outer diameter", outer_diameter) + ", " +
+                      std::to_string(cells_through_thickness) +
+                      " through the wall), more than " +
+                      format_number(max_cells));
       require_input(far_field_cell_size == 0 ||
                       far_field_cell_size >= cell_size,
                     show("Mesh/Far-field cell size", far_field_cell_size) +
@@ -190,6 +206,19 @@ namespace meshfrac
       require_input(cell_size < tube_length,
                     show("Mesh/Cell size", cell_size) +
                       " must be smaller than Geometry/Tube length");
+      // gmsh merges points closer than about 1e-8 of the model's size
+      // (Geometry.Tolerance) and then fails inside its OpenMP meshing, where
+      // its exception cannot be caught: a notch width or depth of 1e-9 m on
+      // a 40 mm tube aborts the program. The features stay well above that.
+      const double smallest = 1e-6 * std::max(tube_length, outer_diameter);
+      const auto   require_resolved = [smallest](const std::string &what,
+                                               const double       value) {
+        require_input(value >= smallest,
+                      what + " must be at least 1e-6 of the tube's size (" +
+                        format_number(smallest) +
+                        " m: gmsh merges closer points)");
+      };
+      require_resolved(show("Wall thickness", wall_thickness), wall_thickness);
       require_input(notch_length >= 0,
                     show("Notch length", notch_length) +
                       " must not be negative");
@@ -209,6 +238,14 @@ namespace meshfrac
           " must be smaller than Geometry/Wall thickness (the notch "
           "would cut through the wall)");
       require_positive("Notch width", notch_width);
+      require_resolved(show("Notch length", notch_length), notch_length);
+      require_resolved(show("Notch depth", notch_depth), notch_depth);
+      require_resolved(show("Notch width", notch_width), notch_width);
+      require_resolved(show("Notch depth", notch_depth) +
+                         ": the ligament under the notch (Wall thickness - "
+                         "Notch depth = " +
+                         format_number(wall_thickness - notch_depth) + " m)",
+                       wall_thickness - notch_depth);
       require_input(notch_width < notch_bottom_radius(),
                     show("Notch width", notch_width) +
                       " must be smaller than the radius of the notch bottom");
