@@ -17,6 +17,9 @@ import os
 import subprocess
 import sys
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from script_checks import check, check_refuses_missing_directory  # noqa: E402
+
 from PIL import Image
 
 source, directory, width, height, n_frames = sys.argv[1:6]
@@ -27,18 +30,7 @@ if importlib.util.find_spec("paraview") is None:
     sys.exit(77)
 script = os.path.join(source, "scripts", "render.py")
 
-
-def check(condition, message):
-    print(("ok: " if condition else "FAILED: ") + message)
-    if not condition:
-        sys.exit(1)
-
-
-bad = subprocess.run([sys.executable, script, directory + "/missing"],
-                     capture_output=True, text=True)
-check(bad.returncode == 1 and len(bad.stderr.strip().splitlines()) == 1
-      and "error" in bad.stderr,
-      "a missing directory: exit status 1, one line: " + bad.stderr.strip())
+check_refuses_missing_directory(script, directory)
 
 subprocess.run([sys.executable, script, directory, "--size",
                 "%dx%d" % size], check=True)

@@ -1,0 +1,22 @@
+"""What the scripts' ctests share: a check that stops the test at the first
+failure, and the refusal of a missing output directory."""
+import subprocess
+import sys
+
+
+def check(condition, message):
+    """Print the outcome of a check; exit with status 1 if it failed."""
+    print(("ok: " if condition else "FAILED: ") + message)
+    if not condition:
+        sys.exit(1)
+
+
+def check_refuses_missing_directory(script, directory):
+    """Check that SCRIPT given a directory that does not exist exits with
+    status 1 and one error line."""
+    bad = subprocess.run([sys.executable, script, directory + "/missing"],
+                         capture_output=True, text=True)
+    check(bad.returncode == 1 and len(bad.stderr.strip().splitlines()) == 1
+          and "error" in bad.stderr,
+          "a missing directory: exit status 1, one line: "
+          + bad.stderr.strip())
