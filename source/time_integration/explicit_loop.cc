@@ -85,8 +85,8 @@ namespace meshfrac
       const EnergyBalance     *energy   = nullptr;
       // The integrator's energies with the state's at the last row.
       EnergyBalance balance;
-      unsigned int  last_step = 0;
-      double        last_time = 0, last_dt = 0;
+      // The time and step size of the last step the observer saw.
+      double last_time = 0, last_dt = 0;
 
       const auto write_row =
         [&](const double time, const unsigned int step, const double dt) {
@@ -182,7 +182,6 @@ namespace meshfrac
           integrator.run([&](const CentralDifference::StepInfo &info) {
             velocity  = &info.velocity;
             energy    = &info.energy;
-            last_step = info.step;
             last_time = info.time;
             last_dt   = info.time_step;
             if (hooks.after_step)
@@ -236,14 +235,18 @@ namespace meshfrac
         }
       catch (const std::exception &)
         {
-          // The instability guard: a final row and output of the state at
-          // which the run stopped, then the diagnostic.
+          // The instability guard, or a stop signal: a final row and output
+          // of the state at which the run stopped, then the diagnostic. The
+          // guard throws after a step that the observer has not seen: the
+          // integrator's time and step are that state's.
           if (energy != nullptr)
             {
-              if (last_row_time != last_time)
-                write_row(last_time, last_step, last_dt);
-              if (last_output_time != last_time)
-                write_output(last_time);
+              const double time = integrator.time_reached();
+              const double dt   = time > last_time ? time - last_time : last_dt;
+              if (last_row_time != time)
+                write_row(time, integrator.n_steps(), dt);
+              if (last_output_time != time)
+                write_output(time);
             }
           throw;
         }

@@ -14,7 +14,10 @@
 // kept the freed memory (one table's worth, not one per increment). Checks:
 // the run is the long one (2000 steps or more) with a growing crack (more
 // than 50 facets, more than 1000 broken bonds), and memory_growth < 0.05.
-// One rank (the memory of a rank; the 2-rank run takes 2 minutes here).
+// The run also writes a checkpoint every 3 s of wall clock (Output/
+// Checkpoint wall time = 0.05 minutes; the run takes over 30 s): a dozen
+// are written, which must not grow the memory either, and the last two are
+// kept. One rank (the memory of a rank; the 2-rank run takes 2 minutes).
 
 #include "checkpoint_test_tools.h"
 
@@ -42,17 +45,18 @@ main(int argc, char **argv)
 {
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   meshfrac_test::Log                       log;
-  std::string                              prm =
-    meshfrac_test::cracking_tube_prm("result",
-                                     "crack tip opening angle",
-                                     49e-6,
-                                     0);
+  std::string prm = meshfrac_test::cracking_tube_prm("result",
+                                                     "crack tip opening angle",
+                                                     49e-6,
+                                                     0);
   for (const auto &[from, to] :
        {std::make_pair("Tube length = 0.06", "Tube length = 0.04"),
         std::make_pair("Notch axial position = 0.03",
                        "Notch axial position = 0.02"),
         std::make_pair("Cell size = 2e-3", "Cell size = 3e-3"),
-        std::make_pair("notch:0.03:0, back:0.03:180", "notch:0.02:0")})
+        std::make_pair("notch:0.03:0, back:0.03:180", "notch:0.02:0"),
+        std::make_pair("Checkpoint interval = 0",
+                       "Checkpoint wall time = 0.05")})
     prm = replaced(prm, from, to);
   std::filesystem::remove_all("result");
   std::ofstream("run.prm") << prm;
@@ -76,5 +80,11 @@ main(int argc, char **argv)
             "more than 1000 broken bonds");
   const double growth = summary.get<double>("memory_growth");
   log.check(growth < 0.05, "memory growth below 5%");
+  unsigned int n_checkpoints = 0;
+  for (const auto &entry : std::filesystem::directory_iterator("result"))
+    n_checkpoints +=
+      entry.path().filename().string().rfind("checkpoint-", 0) == 0;
+  log.check(n_checkpoints == 2,
+            "checkpoints every 3 s of wall clock, the last two kept");
   return log.status();
 }

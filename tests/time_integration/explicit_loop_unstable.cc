@@ -14,10 +14,10 @@
 // diagnostic it writes a final row of statistics.csv and gauges.csv (the
 // statistics interval is longer than the run, so step 0 and the final row
 // are the only rows) and a final solution output (after the one at t = 0).
-// The final row and output are those of step 19, the last step the loop's
-// observer saw: the integrator throws at step 20 before calling it (the
-// energies of that row are already step 20's: the loop reads the
-// integrator's). Run on 1 and 2 ranks (the oscillators are distributed;
+// The final row and output are those of step 20, the state at which the
+// run stopped (the integrator throws before its observer sees that step;
+// the loop writes the integrator's time, step and energies). Run on 1 and 2
+// ranks (the oscillators are distributed;
 // rank 0 writes the files).
 
 #include "explicit_test_tools.h"
@@ -91,15 +91,15 @@ main(int argc, char **argv)
   for (const double step : steps)
     log << ' ' << step;
   log << '\n';
-  log.check(steps == std::vector<double>{0, 19},
-            "statistics.csv has the rows of step 0 and the final step 19");
-  log.check(times.size() == 2 && std::abs(times[1] - 19 * dt) < 1e-8 * dt,
-            "the final row is at the time of step 19");
+  log.check(steps == std::vector<double>{0, 20},
+            "statistics.csv has the rows of step 0 and the final step 20");
+  log.check(times.size() == 2 && std::abs(times[1] - 20 * dt) < 1e-8 * dt,
+            "the final row is at the time of step 20");
   log.check(meshfrac_test::read_csv("gauges.csv") ==
               std::vector<std::vector<double>>{times},
             "gauges.csv has the same two rows");
   log.check(output_times.size() == 2 && output_times[0] == 0 &&
-              std::abs(output_times[1] - 19 * dt) < 1e-8 * dt,
-            "a final solution output at the time of step 19");
+              std::abs(output_times[1] - 20 * dt) < 1e-8 * dt,
+            "a final solution output at the time of step 20");
   return log.status();
 }
