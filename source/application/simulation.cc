@@ -205,10 +205,11 @@ namespace meshfrac
 
     parallel::distributed::Triangulation<3> triangulation(comm);
     Geometry::read_background_mesh(msh_file, triangulation);
+    // The checkpoint to go on from, checked against this run.
+    const std::string checkpoint =
+      resume ? TimeIntegration::Checkpoints(directory, comm).newest() : "";
     if (resume)
-      triangulation.load(
-        TimeIntegration::Checkpoints(directory, comm).newest() +
-        "/triangulation");
+      triangulation.load(checkpoint + "/triangulation");
     else
       Geometry::refine_near_notch(parameters.geometry, triangulation);
     const Geometry::MeshMeasures measures =
@@ -236,7 +237,7 @@ namespace meshfrac
         parameters, triangulation, directory, summary, std::cout);
     else
       Drivers::run_efg_explicit_dynamics(
-        parameters, triangulation, directory, summary, std::cout, resume);
+        parameters, triangulation, directory, summary, std::cout, checkpoint);
   }
 
 

@@ -496,7 +496,7 @@ namespace meshfrac
       const std::string                             &directory,
       Postprocess::RunSummary                       &summary,
       std::ostream                                  &out,
-      const bool                                     resume)
+      const std::string                             &resume_from)
     {
       const MPI_Comm comm = triangulation.get_communicator();
       const bool     root = Utilities::MPI::this_mpi_process(comm) == 0;
@@ -546,7 +546,7 @@ namespace meshfrac
                            parameters.explicit_dynamics,
                            {parameters.output.checkpoint_interval,
                             60 * parameters.output.checkpoint_wall_time,
-                            resume}},
+                            resume_from}},
                           directory,
                           hooks,
                           out);

@@ -9,6 +9,7 @@
 #include <meshfrac/time_integration/checkpoint.h>
 #include <meshfrac/time_integration/explicit_loop.h>
 #include <sstream>
+#include <tuple>
 
 namespace meshfrac
 {
@@ -140,9 +141,9 @@ namespace meshfrac
           &last_row_time &balance &statistics &gauge_file;
       };
       const Checkpoints checkpoints(directory, comm);
-      if (checkpoint_settings.resume)
+      if (const std::string &path = checkpoint_settings.resume_from;
+          !path.empty())
         {
-          const std::string path = checkpoints.newest();
           checkpoints.read(path, serialize);
           if (root)
             out << "meshfrac: resumed from checkpoint " << path
@@ -152,9 +153,12 @@ namespace meshfrac
       const StopSignal stop_signal;
       std::string      last_checkpoint;
       Timer            checkpoint_clock;
-      // Every step: has any rank been asked to stop, or is the wall-clock
-      // checkpoint due? One reduction for both.
-      const auto stop_and_wall_clock = [&]() {
+      // Has any rank been asked to stop, or is the wall-clock checkpoint
+      // due? One reduction for both, every stop_check_interval steps (not
+      // every step: it is a synchronisation of all ranks; the answer may
+      // wait a few milliseconds).
+      constexpr unsigned int stop_check_interval = 16;
+      const auto             stop_and_wall_clock = [&]() {
         const double local[2] = {double(StopSignal::received()),
                                  checkpoint_clock.wall_time()};
         double       global[2];
@@ -205,7 +209,10 @@ namespace meshfrac
                             info.time_step,
                             info.energy.relative_error(),
                             last);
-            const auto [signal, wall_clock] = stop_and_wall_clock();
+            int    signal     = 0;
+            double wall_clock = 0;
+            if (info.step % stop_check_interval == 0)
+              std::tie(signal, wall_clock) = stop_and_wall_clock();
             const bool due =
               !last && ((checkpoint_settings.interval > 0 &&
                          info.time >= next_checkpoint - slack) ||

@@ -37,8 +37,9 @@ namespace meshfrac
      * rethrows the diagnostic. Progress lines go to @p out (rank 0).
      * Checkpoints (Output/Checkpoint interval, Checkpoint wall time) hold
      * the triangulation, the system, the fracture and the records; with
-     * @p resume the run goes on from the newest one in @p directory (the
-     * caller has loaded the triangulation from it). Collective.
+     * @p resume_from (a checkpoint directory; empty: a new run) the run
+     * goes on from that checkpoint (the caller has loaded the triangulation
+     * from it). Collective.
      */
     void
     run_efg_explicit_dynamics(
@@ -47,7 +48,7 @@ namespace meshfrac
       const std::string                                     &directory,
       Postprocess::RunSummary                               &summary,
       std::ostream                                          &out,
-      bool                                                   resume = false);
+      const std::string                                     &resume_from = "");
   } // namespace Drivers
 } // namespace meshfrac
 

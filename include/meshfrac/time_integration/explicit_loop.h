@@ -34,8 +34,9 @@ namespace meshfrac
       double interval = 0;
       /// Wall-clock time between checkpoints [s] (0: none).
       double wall_time = 0;
-      /// Go on from the newest checkpoint in the output directory.
-      bool resume = false;
+      /// The checkpoint to go on from (Checkpoints::newest(); empty: a new
+      /// run).
+      std::string resume_from;
     };
 
     /// The settings of run_explicit_loop().
@@ -117,8 +118,8 @@ namespace meshfrac
      *
      * Checkpoints (Checkpoints) are written every Checkpoint interval of
      * simulated time and every Checkpoint wall time of wall clock, each
-     * announced by a line on @p out; with CheckpointSettings::resume the run
-     * goes on from the newest one, appending to the csv files. On SIGTERM or
+     * announced by a line on @p out; with CheckpointSettings::resume_from
+     * the run goes on from that one, appending to the csv files. On SIGTERM or
      * SIGINT (StopSignal) the run finishes its step, writes a checkpoint, a
      * final row and output, and throws a std::runtime_error that says how to
      * resume. Collective.
