@@ -4,7 +4,8 @@
 # ccache, doxygen (make doc), Debian's python3 plotting packages, and
 # ParaView with its Python module and xvfb for scripts/render.py (GIF
 # animations through Pillow; the optional --mp4 needs ffmpeg, not installed
-# here). Runs apt-get as root, or through sudo.
+# here). Runs apt-get as root, or through sudo. With --benchmarks also the
+# peers of benchmarks/ (LAMMPS for explicit_throughput, GNU time).
 set -euo pipefail
 SUDO=""
 if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
@@ -15,3 +16,6 @@ $SUDO apt-get install -y -qq --no-install-recommends \
   libeigen3-dev numdiff openmpi-bin doxygen \
   python3 python3-numpy python3-scipy python3-matplotlib python3-pil \
   paraview python3-paraview xvfb xauth > /dev/null
+if [ "${1:-}" = "--benchmarks" ]; then
+  $SUDO apt-get install -y -qq --no-install-recommends lammps time > /dev/null
+fi

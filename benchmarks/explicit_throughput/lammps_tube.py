@@ -1,13 +1,19 @@
 #!/usr/bin/env python3
 """Write the LAMMPS peer of the meshfrac throughput benchmark.
 
-The particles sit on a cylindrical lattice of the unnotched tube that has the
-layout of meshfrac's particles (the vertices of its hexahedral mesh): the
-given number of radial layers from the inner to the outer radius, n_theta
-particles around and n_x along the axis.  Every particle has the volume
-V_tube / N; the lattice spacing is the spacing of the cubic lattice of the
-same particle density, Delta = (V_tube / N)^(1/3), and the horizon is
-3.015 Delta.  The material is elastic (peri/lps, bulk and shear modulus of
+Two lattices of the unnotched tube:
+
+- cylindrical (the set-up tube_125k): the layout of meshfrac's particles (the
+  vertices of its hexahedral mesh), the given number of radial layers from
+  the inner to the outer radius, n_theta particles around and n_x along the
+  axis.  Every particle has the volume V_tube / N; the lattice spacing is
+  the spacing of the cubic lattice of the same particle density,
+  Delta = (V_tube / N)^(1/3);
+- cubic (the set-up section_03mm, the standard peridynamic discretisation):
+  the points of a simple cubic lattice of spacing Delta (--spacing) inside
+  the tube's wall, each of volume Delta^3.
+
+The horizon is 3.015 Delta in both.  The material is elastic (peri/lps, bulk and shear modulus of
 Al 6061), with a critical stretch that no bond reaches in the run.  The
 initial velocity is a uniform radial velocity, so the tube breathes.
 
@@ -20,17 +26,50 @@ import math
 import os
 
 
+def cylindrical_lattice(r_i, wall, length, n_radial, n_theta, n_axial):
+    """The (x, y, z) of meshfrac's particle layout, the axis along x."""
+    positions = []
+    for k in range(n_axial):
+        x = length * k / (n_axial - 1)
+        for j in range(n_theta):
+            theta = 2 * math.pi * j / n_theta
+            for i in range(n_radial):
+                r = r_i + wall * i / (n_radial - 1)
+                positions.append((x, r * math.cos(theta), r * math.sin(theta)))
+    return positions
+
+
+def cubic_lattice(r_i, r_o, length, spacing):
+    """The points of the simple cubic lattice of @p spacing in the wall
+    r_i <= r <= r_o, 0 <= x <= length (a lattice point at the origin of y, z
+    and at x = 0)."""
+    positions = []
+    n_x = int(math.floor(length / spacing + 1e-9)) + 1
+    n_yz = int(math.ceil(r_o / spacing))
+    for k in range(n_x):
+        for j in range(-n_yz, n_yz + 1):
+            for i in range(-n_yz, n_yz + 1):
+                y, z = j * spacing, i * spacing
+                if r_i <= math.hypot(y, z) <= r_o:
+                    positions.append((k * spacing, y, z))
+    return positions
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--outer-diameter", type=float, default=0.0413)
     parser.add_argument("--wall", type=float, default=0.00089)
     parser.add_argument("--length", type=float, required=True)
-    parser.add_argument("--n-radial", type=int, required=True,
-                        help="particle layers through the wall")
-    parser.add_argument("--n-theta", type=int, required=True,
-                        help="particles around the circumference")
-    parser.add_argument("--n-axial", type=int, required=True,
-                        help="particle layers along the axis")
+    parser.add_argument("--lattice", choices=["cylindrical", "cubic"],
+                        default="cylindrical")
+    parser.add_argument("--n-radial", type=int,
+                        help="cylindrical: particle layers through the wall")
+    parser.add_argument("--n-theta", type=int,
+                        help="cylindrical: particles around the circumference")
+    parser.add_argument("--n-axial", type=int,
+                        help="cylindrical: particle layers along the axis")
+    parser.add_argument("--spacing", type=float,
+                        help="cubic: the lattice spacing [m]")
     parser.add_argument("--steps", type=int, required=True)
     parser.add_argument("--horizon-factor", type=float, default=3.015)
     parser.add_argument("--youngs-modulus", type=float, default=69e9)
@@ -42,10 +81,21 @@ def main():
 
     r_o = 0.5 * args.outer_diameter
     r_i = r_o - args.wall
-    n = args.n_radial * args.n_theta * args.n_axial
-    volume = math.pi * (r_o ** 2 - r_i ** 2) * args.length
-    v_particle = volume / n
-    spacing = v_particle ** (1.0 / 3.0)
+    if args.lattice == "cylindrical":
+        if None in (args.n_radial, args.n_theta, args.n_axial):
+            parser.error("the cylindrical lattice needs --n-radial, --n-theta, --n-axial")
+        positions = cylindrical_lattice(r_i, args.wall, args.length,
+                                        args.n_radial, args.n_theta, args.n_axial)
+        volume = math.pi * (r_o ** 2 - r_i ** 2) * args.length
+        v_particle = volume / len(positions)
+        spacing = v_particle ** (1.0 / 3.0)
+    else:
+        if args.spacing is None:
+            parser.error("the cubic lattice needs --spacing")
+        spacing = args.spacing
+        positions = cubic_lattice(r_i, r_o, args.length, spacing)
+        v_particle = spacing ** 3
+    n = len(positions)
     horizon = args.horizon_factor * spacing
 
     E, nu = args.youngs_modulus, args.poissons_ratio
@@ -59,23 +109,15 @@ def main():
     os.makedirs(args.dir, exist_ok=True)
     margin = horizon
     with open(os.path.join(args.dir, "tube.data"), "w") as out:
-        out.write("meshfrac throughput peer: unnotched tube, cylindrical lattice\n\n")
+        out.write(f"meshfrac throughput peer: unnotched tube, {args.lattice} lattice\n\n")
         out.write(f"{n} atoms\n1 atom types\n\n")
         out.write(f"{-margin:.9e} {args.length + margin:.9e} xlo xhi\n")
         out.write(f"{-r_o - margin:.9e} {r_o + margin:.9e} ylo yhi\n")
         out.write(f"{-r_o - margin:.9e} {r_o + margin:.9e} zlo zhi\n\n")
         out.write("Atoms # peri\n\n")
-        index = 1
-        for k in range(args.n_axial):
-            x = args.length * k / (args.n_axial - 1)
-            for j in range(args.n_theta):
-                theta = 2 * math.pi * j / args.n_theta
-                for i in range(args.n_radial):
-                    r = r_i + args.wall * i / (args.n_radial - 1)
-                    out.write(f"{index} 1 {v_particle:.9e} {args.density} "
-                              f"{x:.9e} {r * math.cos(theta):.9e} "
-                              f"{r * math.sin(theta):.9e}\n")
-                    index += 1
+        for index, (x, y, z) in enumerate(positions, start=1):
+            out.write(f"{index} 1 {v_particle:.9e} {args.density} "
+                      f"{x:.9e} {y:.9e} {z:.9e}\n")
 
     with open(os.path.join(args.dir, "in.tube"), "w") as out:
         out.write(f"""# Peer of the meshfrac explicit throughput benchmark (written by

@@ -1,5 +1,5 @@
 // A graceful stop (doc/verification.md section 14): the meshfrac executable,
-// on 1 rank and under `mpirun -np 2`, is sent SIGTERM once its crack has
+// on 1 rank and under `mpirun -np 2` (with time for the ranks to stop), is sent SIGTERM once its crack has
 // started (statistics.csv shows crack facets). It must finish its step,
 // write a checkpoint, say so in one error line and exit with a non-zero
 // status; `meshfrac --resume` of its directory must then end normally with
@@ -23,10 +23,15 @@ namespace
   namespace fs = std::filesystem;
 
   /// The command that runs meshfrac on @p ranks ranks with @p arguments.
+  /// Open MPI's mpirun passes SIGTERM on to the ranks and kills them
+  /// odls_base_sigkill_timeout seconds later (1 s by default, less than a
+  /// loaded machine needs to write the checkpoint): the README tells users to
+  /// give the ranks that time, as this does.
   std::string
   meshfrac_command(const unsigned int ranks, const std::string &arguments)
   {
-    return std::string(ranks > 1 ? "mpirun --oversubscribe -np " +
+    return std::string(ranks > 1 ? "mpirun --oversubscribe --mca "
+                                   "odls_base_sigkill_timeout 120 -np " +
                                      std::to_string(ranks) + " " :
                                    "") +
            MESHFRAC_BINARY_DIR + "/meshfrac " + arguments;
