@@ -19,6 +19,12 @@ endif()
 
 deal_ii_initialize_cached_variables()
 
+# Debian's deal.II carries its packaging flags into DEAL_II_CXX_FLAGS, -g among
+# them: debug information makes every compile about 20% slower and the objects
+# ten times larger. A Release build leaves it out (a Debug build has its own
+# -ggdb from DEAL_II_CXX_FLAGS_DEBUG).
+string(REGEX REPLACE "(^| )-g( |$)" " " DEAL_II_CXX_FLAGS "${DEAL_II_CXX_FLAGS}")
+
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
   set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
@@ -52,6 +58,21 @@ target_include_directories(meshfrac_library PUBLIC ${CMAKE_SOURCE_DIR}/include)
 target_include_directories(meshfrac_library SYSTEM PUBLIC ${GMSH_INCLUDE_DIR})
 target_link_libraries(meshfrac_library Eigen3::Eigen ${GMSH_LIBRARY})
 deal_ii_setup_target(meshfrac_library)
+# The deal.II and standard headers that most files include, parsed once
+# (about half of a file's compile time): the library's precompiled header
+# and the tests' (tests/CMakeLists.txt).
+set(MESHFRAC_PRECOMPILED_HEADERS
+  <algorithm> <cmath> <filesystem> <fstream> <iomanip> <iostream> <map>
+  <sstream> <string> <vector>
+  <deal.II/base/bounding_box.h> <deal.II/base/mpi.h>
+  <deal.II/base/parameter_handler.h> <deal.II/base/point.h>
+  <deal.II/base/symmetric_tensor.h> <deal.II/base/tensor.h>
+  <deal.II/distributed/tria.h> <deal.II/dofs/dof_handler.h>
+  <deal.II/fe/fe_system.h> <deal.II/grid/grid_generator.h>
+  <deal.II/grid/grid_tools.h> <deal.II/lac/full_matrix.h>
+  <deal.II/lac/la_parallel_vector.h> <deal.II/lac/vector.h>
+  <deal.II/numerics/rtree.h>)
+target_precompile_headers(meshfrac_library PRIVATE ${MESHFRAC_PRECOMPILED_HEADERS})
 # The kernels of the explicit step (gather, scatter, material update) run
 # 10^4 - 10^5 times per study: -O3 (vectorisation) on top of deal.II's -O2,
 # and -fno-semantic-interposition so that the per-point helpers of these
@@ -65,7 +86,9 @@ set_source_files_properties(
   ${CMAKE_SOURCE_DIR}/source/shell/shell_element.cc
   ${CMAKE_SOURCE_DIR}/source/shell/fibre_material.cc
   PROPERTIES COMPILE_OPTIONS
-  "$<$<CONFIG:Release>:-O3;-fno-semantic-interposition>")
+  "$<$<CONFIG:Release>:-O3;-fno-semantic-interposition>"
+  # The precompiled header is built with -O2.
+  SKIP_PRECOMPILE_HEADERS ON)
 
 # Thin executables: one per file in source/main/.
 file(GLOB MESHFRAC_MAINS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/source/main/*.cc)

@@ -7,6 +7,10 @@ include_directories(${CMAKE_CURRENT_SOURCE_DIR})
 add_executable(meshfrac-test-driver ${CMAKE_CURRENT_SOURCE_DIR}/driver/meshfrac_test_driver.cc)
 target_link_libraries(meshfrac-test-driver meshfrac_library)
 deal_ii_setup_target(meshfrac-test-driver)
+# The precompiled header that the tests' executables reuse (the same flags
+# and definitions but the tests' own SOURCE_DIR, which no header reads; the
+# library's has meshfrac_library_EXPORTS).
+target_precompile_headers(meshfrac-test-driver PRIVATE ${MESHFRAC_PRECOMPILED_HEADERS})
 add_compile_definitions(MESHFRAC_BINARY_DIR="${CMAKE_BINARY_DIR}"
                         MESHFRAC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 # The tests of one folder: deal.II's pickup (NAME.cc or NAME.prm with
@@ -14,6 +18,15 @@ add_compile_definitions(MESHFRAC_BINARY_DIR="${CMAKE_BINARY_DIR}"
 # needs. Called by the CMakeLists.txt of each folder.
 macro(meshfrac_pickup_tests)
   deal_ii_pickup_tests()
+  # The tests' executables reuse the test driver's precompiled header: a
+  # test compiles in about half the time.
+  get_property(_meshfrac_targets DIRECTORY PROPERTY BUILDSYSTEM_TARGETS)
+  foreach(_target ${_meshfrac_targets})
+    get_target_property(_type ${_target} TYPE)
+    if(_type STREQUAL "EXECUTABLE")
+      target_precompile_headers(${_target} REUSE_FROM meshfrac-test-driver)
+    endif()
+  endforeach()
   get_property(_meshfrac_tests DIRECTORY PROPERTY TESTS)
   if(_meshfrac_tests)
     # OpenMPI refuses to run as root (CI containers) unless told; harmless

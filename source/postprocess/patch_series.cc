@@ -109,8 +109,44 @@ namespace meshfrac
       flags.compression_level =
         dealii::DataOutBase::VtkFlags::ZlibCompressionLevel::best_speed;
       collection.set_flags(flags);
-      const std::string record = collection.write_vtu_with_pvtu_record(
-        directory + "/", name, times_and_names.size(), comm, 4);
+      // One piece per rank, NAME_COUNTER.RANK.vtu as
+      // DataOutInterface::write_vtu_with_pvtu_record() names them, but only
+      // the ranks that hold patches write one and the record lists only
+      // those: deal.II writes an empty piece without its Points element,
+      // which VTK readers (ParaView) report as an error. Rank 0 writes its
+      // piece even when empty if no rank holds patches, so that every
+      // record has a piece.
+      const unsigned int n_ranks = dealii::Utilities::MPI::n_mpi_processes(comm);
+      const unsigned int rank = dealii::Utilities::MPI::this_mpi_process(comm);
+      const std::string  base =
+        name + "_" + dealii::Utilities::int_to_string(times_and_names.size(), 4);
+      const auto piece = [&](const unsigned int r) {
+        return base + "." +
+               dealii::Utilities::int_to_string(
+                 r, dealii::Utilities::needed_digits(n_ranks - 1)) +
+               ".vtu";
+      };
+      const std::vector<unsigned int> has_patches =
+        dealii::Utilities::MPI::all_gather(
+          comm, static_cast<unsigned int>(!collection.patches.empty()));
+      std::vector<std::string> pieces;
+      for (unsigned int r = 0; r < n_ranks; ++r)
+        if (has_patches[r])
+          pieces.push_back(piece(r));
+      const bool none = pieces.empty();
+      if (none)
+        pieces.push_back(piece(0));
+      if (has_patches[rank] || (none && rank == 0))
+        {
+          std::ofstream vtu(directory + "/" + piece(rank));
+          collection.write_vtu(vtu);
+        }
+      const std::string record = base + ".pvtu";
+      if (rank == 0)
+        {
+          std::ofstream pvtu(directory + "/" + record);
+          collection.write_pvtu_record(pvtu, pieces);
+        }
       times_and_names.emplace_back(time, record);
       if (dealii::Utilities::MPI::this_mpi_process(comm) == 0)
         {

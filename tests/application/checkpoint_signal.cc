@@ -1,5 +1,5 @@
 // A graceful stop (doc/verification.md section 14): the meshfrac executable,
-// on 1 rank and under `mpirun -np 2` (with time for the ranks to stop), is sent SIGTERM once its crack has
+// on 1 rank and under `mpirun -np 2` (its ranks), is sent SIGTERM once its crack has
 // started (statistics.csv shows crack facets). It must finish its step,
 // write a checkpoint, say so in one error line and exit with a non-zero
 // status; `meshfrac --resume` of its directory must then end normally with
@@ -23,15 +23,10 @@ namespace
   namespace fs = std::filesystem;
 
   /// The command that runs meshfrac on @p ranks ranks with @p arguments.
-  /// Open MPI's mpirun passes SIGTERM on to the ranks and kills them
-  /// odls_base_sigkill_timeout seconds later (1 s by default, less than a
-  /// loaded machine needs to write the checkpoint): the README tells users to
-  /// give the ranks that time, as this does.
   std::string
   meshfrac_command(const unsigned int ranks, const std::string &arguments)
   {
-    return std::string(ranks > 1 ? "mpirun --oversubscribe --mca "
-                                   "odls_base_sigkill_timeout 120 -np " +
+    return std::string(ranks > 1 ? "mpirun --oversubscribe -np " +
                                      std::to_string(ranks) + " " :
                                    "") +
            MESHFRAC_BINARY_DIR + "/meshfrac " + arguments;
@@ -86,7 +81,14 @@ main()
       while (!(meshfrac_test::statistics_at(stopped, 13, end_time) > 0) &&
              std::chrono::steady_clock::now() < deadline)
         std::this_thread::sleep_for(std::chrono::milliseconds(20));
-      kill(pid, SIGTERM);
+      // Under mpirun the ranks themselves get the signal, as a batch system
+      // sends it (SLURM's scancel): Open MPI's mpirun passes a SIGTERM on
+      // only after odls_base_sigkill_timeout seconds and kills the ranks as
+      // many seconds later (1 s by default, less than a loaded machine
+      // needs for the checkpoint; the README says so).
+      if (ranks == 1 ||
+          std::system(("pkill -TERM -P " + std::to_string(pid)).c_str()) != 0)
+        kill(pid, SIGTERM);
       int status = 0;
       waitpid(pid, &status, 0);
       log.check(WIFEXITED(status) && WEXITSTATUS(status) != 0,
