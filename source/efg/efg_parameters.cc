@@ -17,6 +17,17 @@ namespace meshfrac
 
 
 
+    const ChoiceNames<EFGParameters::SupportShape> &
+    EFGParameters::support_shape_names()
+    {
+      static const ChoiceNames<SupportShape> names{
+        {"sphere", SupportShape::sphere},
+        {"ellipsoid", SupportShape::ellipsoid}};
+      return names;
+    }
+
+
+
     const ChoiceNames<EFGParameters::Integration> &
     EFGParameters::integration_names()
     {
@@ -39,8 +50,22 @@ namespace meshfrac
           "2.0",
           Double(),
           "Support radius of a particle = factor x local particle spacing "
-          "(the longest edge of the background cells that touch the "
-          "particle). Linear MLS in 3D needs about 1.5 .. 3.");
+          "(Support shape = sphere: the longest edge of the background cells "
+          "that touch the particle; ellipsoid: the spacing in each direction "
+          "of the cells). Linear MLS in 3D needs about 1.5 .. 3.");
+        prm.declare_entry(
+          "Support shape",
+          support_shape_names().name(EFGParameters().support_shape),
+          support_shape_names().pattern(),
+          "sphere: a particle's support is a ball of radius Support factor x "
+          "the longest edge of its cells. ellipsoid: an ellipsoid along the "
+          "three edge directions of its cells (through the wall, around, "
+          "along the tube) with semi-axes Support factor x the cell spacing "
+          "in each direction (the largest over its cells); for cubic cells "
+          "the same ball. With flat or long cells (e.g. a thick wall with few "
+          "Cells through thickness) a ball holds hundreds of particles, an "
+          "ellipsoid about 30 at factor 2; the run warns when a ball is "
+          "expected to hold more than 200.");
         prm.declare_entry(
           "Particle placement",
           particle_placement_names().name(EFGParameters().particle_placement),
@@ -154,6 +179,8 @@ namespace meshfrac
       prm.enter_subsection("EFG");
       {
         support_factor = prm.get_double("Support factor");
+        support_shape =
+          support_shape_names().parse(prm.get("Support shape"));
         particle_placement =
           particle_placement_names().parse(prm.get("Particle placement"));
         quadrature_order      = prm.get_integer("Quadrature order");

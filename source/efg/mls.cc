@@ -1,6 +1,7 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <array>
+#include <deal.II/base/symmetric_tensor.h>
 #include <meshfrac/efg/mls.h>
 
 namespace meshfrac
@@ -11,18 +12,23 @@ namespace meshfrac
 
     namespace
     {
-      /// Weight and its gradient with respect to the evaluation point x.
+      /**
+       * Weight w(|T (x - X)| / r) and its gradient with respect to the
+       * evaluation point x: w'(s) / s T^2 (x - X) / r^2 (T symmetric).
+       */
       template <int dim>
       double
-      weight(const Point<dim> &x,
-             const Point<dim> &particle,
-             const double      radius,
-             Tensor<1, dim>   &gradient)
+      weight(const Point<dim>              &x,
+             const Point<dim>              &particle,
+             const double                   radius,
+             const SymmetricTensor<2, dim> &stretch,
+             Tensor<1, dim>                &gradient)
       {
-        const Tensor<1, dim> d = x - particle;
+        const Tensor<1, dim> d = stretch * (x - particle);
         const double         s = d.norm() / radius;
-        gradient =
-          (quartic_spline_derivative_over_s(s) / (radius * radius)) * d;
+        gradient               = (quartic_spline_derivative_over_s(s) /
+                    (radius * radius)) *
+                   (stretch * d);
         return quartic_spline(s);
       }
     } // namespace
@@ -36,6 +42,7 @@ namespace meshfrac
                 const unsigned int *index,
                 const Point<dim>   *positions,
                 const double       *radii,
+                const SymmetricTensor<2, dim> *stretches,
                 const double        radius_scale,
                 const double        threshold,
                 double             *values,
@@ -69,7 +76,11 @@ namespace meshfrac
         {
           Tensor<1, dim> dw;
           const double   w =
-            weight(x, positions[index[k]], radius_scale * radii[index[k]], dw);
+            weight(x,
+                   positions[index[k]],
+                   radius_scale * radii[index[k]],
+                   stretches[index[k]],
+                   dw);
           const Vector p  = basis(k);
           const Matrix pp = p * p.transpose();
           A += w * pp;
@@ -94,7 +105,11 @@ namespace meshfrac
         {
           Tensor<1, dim> dw;
           const double   w =
-            weight(x, positions[index[k]], radius_scale * radii[index[k]], dw);
+            weight(x,
+                   positions[index[k]],
+                   radius_scale * radii[index[k]],
+                   stretches[index[k]],
+                   dw);
           const Vector p  = basis(k);
           const double gp = gamma.dot(p);
           values[k]       = w * gp;
@@ -113,6 +128,7 @@ namespace meshfrac
                     const unsigned int *index,
                     const Point<dim>   *positions,
                     const double       *radii,
+                    const SymmetricTensor<2, dim> *stretches,
                     const double        radius_scale,
                     double             *values,
                     Tensor<1, dim>     *gradients)
@@ -124,6 +140,7 @@ namespace meshfrac
           values[k] = weight(x,
                              positions[index[k]],
                              radius_scale * radii[index[k]],
+                             stretches[index[k]],
                              gradients[k]);
           sum += values[k];
           dsum += gradients[k];
@@ -143,6 +160,7 @@ namespace meshfrac
                    const unsigned int *,
                    const Point<3> *,
                    const double *,
+                   const SymmetricTensor<2, 3> *,
                    double,
                    double,
                    double *,
@@ -154,6 +172,7 @@ namespace meshfrac
                        const unsigned int *,
                        const Point<3> *,
                        const double *,
+                       const SymmetricTensor<2, 3> *,
                        double,
                        double *,
                        Tensor<1, 3> *);

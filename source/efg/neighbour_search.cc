@@ -21,7 +21,8 @@ namespace meshfrac
         for (unsigned int i = 0; i < particles.n_local(); ++i)
           {
             boxes.emplace_back(box_around(particles.position(i),
-                                          scale * particles.support_radius(i)),
+                                          scale * particles.support_radius(i),
+                                          particles.support_stretch(i)),
                                i);
           }
         return pack_rtree(boxes);
@@ -52,9 +53,11 @@ namespace meshfrac
       const double scale = enlarged ? fallback_factor : 1.;
       const auto   keep =
         [&](const std::pair<BoundingBox<dim>, unsigned int> &leaf) {
-          const double r = scale * particles.support_radius(leaf.second);
-          if (x.distance_square(particles.position(leaf.second)) < r * r)
-            result.push_back(leaf.second);
+          const unsigned int i = leaf.second;
+          const double       r = scale * particles.support_radius(i);
+          if ((particles.support_stretch(i) * (x - particles.position(i)))
+                .norm_square() < r * r)
+            result.push_back(i);
         };
       (enlarged ? large : regular)
         .query(bgi::intersects(x), boost::make_function_output_iterator(keep));

@@ -1,9 +1,12 @@
 #include <algorithm>
+#include <array>
+#include <cmath>
 #include <deal.II/base/quadrature_lib.h>
 #include <deal.II/fe/fe_q.h>
 #include <deal.II/fe/fe_values.h>
 #include <deal.II/fe/mapping_q1.h>
 #include <deal.II/numerics/rtree.h>
+#include <iostream>
 #include <map>
 #include <meshfrac/efg/box_around.h>
 #include <meshfrac/efg/particle_set.h>
@@ -27,6 +30,70 @@ namespace meshfrac
         return longest;
       }
 
+      /**
+       * The spacing tensor H = sum_k e_k (x) e_k of a hexahedron, e_k the mean
+       * of its four edges in direction k: for a box with edges h_k along the
+       * unit vectors q_k it is sum_k h_k^2 q_k (x) q_k, so q^T H q is the
+       * squared spacing in direction q.
+       */
+      template <int dim, typename CellIterator>
+      SymmetricTensor<2, dim>
+      spacing_tensor(const CellIterator &cell)
+      {
+        SymmetricTensor<2, dim> H;
+        for (unsigned int k = 0; k < dim; ++k)
+          {
+            // The lexicographic vertex v and v + 2^k span an edge along k.
+            Tensor<1, dim> e;
+            for (const unsigned int v : cell->vertex_indices())
+              if ((v & (1U << k)) == 0)
+                e += cell->vertex(v | (1U << k)) - cell->vertex(v);
+            e /= GeometryInfo<dim>::vertices_per_cell / 2;
+            H += symmetrize(outer_product(e, e));
+          }
+        return H;
+      }
+
+      /**
+       * The ellipsoidal support of a particle whose cells have the spacing
+       * tensors @p H_cells: its axes q_k are the eigenvectors of their mean,
+       * its semi-axes a_k = @p factor x max over the cells of
+       * sqrt(q_k^T H q_k). Returns the radius r = max a_k and the stretch
+       * T = sum_k (r / a_k) q_k (x) q_k.
+       */
+      template <int dim>
+      std::pair<double, SymmetricTensor<2, dim>>
+      ellipsoidal_support(const std::vector<SymmetricTensor<2, dim>> &H_cells,
+                          const double                                factor)
+      {
+        SymmetricTensor<2, dim> mean;
+        for (const auto &H : H_cells)
+          mean += H;
+        const auto axes = eigenvectors(mean);
+        std::array<double, dim> semi_axes;
+        for (unsigned int k = 0; k < dim; ++k)
+          {
+            double square = 0;
+            for (const auto &H : H_cells)
+              square =
+                std::max(square, axes[k].second * (H * axes[k].second));
+            semi_axes[k] = factor * std::sqrt(square);
+          }
+        const double r = *std::max_element(semi_axes.begin(), semi_axes.end());
+        SymmetricTensor<2, dim> T;
+        for (unsigned int k = 0; k < dim; ++k)
+          T += (r / semi_axes[k]) *
+               symmetrize(outer_product(axes[k].second, axes[k].second));
+        return {r, T};
+      }
+
+      /**
+       * Above this many particles expected per spherical support build()
+       * warns (doc/theory.md section 2.3: about 34 for cubic cells at
+       * factor 2, 300 for cells of aspect ratio 3).
+       */
+      constexpr double max_expected_per_sphere = 200;
+
       /// Number of consecutive owned cells that share one region box.
       constexpr unsigned int cells_per_region_box = 16;
     } // namespace
@@ -41,8 +108,41 @@ namespace meshfrac
     {
       std::vector<Point<dim>>   owned_positions;
       std::vector<unsigned int> vertices_of_owned;
-      std::vector<double>       owned_volumes, spacings;
-      const types::subdomain_id my_rank = tria.locally_owned_subdomain();
+      std::vector<double>       owned_volumes, owned_radii;
+      std::vector<SymmetricTensor<2, dim>> owned_stretches;
+      const types::subdomain_id            my_rank =
+        tria.locally_owned_subdomain();
+      const bool ellipsoids =
+        parameters.support_shape == EFGParameters::SupportShape::ellipsoid;
+      const double factor = parameters.support_factor;
+
+      // The support of a particle: the ball of radius factor x @p longest
+      // (its cells' longest edge) or the ellipsoid of the spacing tensors
+      // @p H_cells of its cells.
+      const auto add_support =
+        [&](const double                                longest,
+            const std::vector<SymmetricTensor<2, dim>> &H_cells) {
+          if (ellipsoids)
+            {
+              const auto [r, T] = ellipsoidal_support(H_cells, factor);
+              owned_radii.push_back(r);
+              owned_stretches.push_back(T);
+            }
+          else
+            {
+              owned_radii.push_back(factor * longest);
+              owned_stretches.push_back(unit_symmetric_tensor<dim>());
+            }
+        };
+
+      // Support volume / cell volume, summed over the owned cells.
+      double expected_sum = 0;
+      for (const auto &cell : tria.active_cell_iterators())
+        if (cell->is_locally_owned())
+          expected_sum +=
+            (ellipsoids ? std::sqrt(determinant(spacing_tensor<dim>(cell))) :
+                          std::pow(longest_edge(cell), dim)) *
+            std::pow(factor, dim) * 4. / 3. * numbers::PI / cell->measure();
 
       if (parameters.particle_placement ==
           EFGParameters::ParticlePlacement::cell_centres)
@@ -52,7 +152,10 @@ namespace meshfrac
               continue;
             owned_positions.push_back(cell->center());
             owned_volumes.push_back(cell->measure());
-            spacings.push_back(longest_edge(cell));
+            add_support(longest_edge(cell),
+                        ellipsoids ? std::vector<SymmetricTensor<2, dim>>{
+                                       spacing_tensor<dim>(cell)} :
+                                     std::vector<SymmetricTensor<2, dim>>{});
           }
       else
         {
@@ -65,6 +168,8 @@ namespace meshfrac
           std::vector<types::subdomain_id> owner(n_vertices,
                                                  numbers::invalid_subdomain_id);
           std::vector<double>  spacing(n_vertices, 0), volume(n_vertices, 0);
+          std::vector<std::vector<SymmetricTensor<2, dim>>> H_of_vertex(
+            ellipsoids ? n_vertices : 0);
           const MappingQ1<dim> mapping;
           FE_Q<dim>            fe(1);
           FEValues<dim>        fe_values(mapping,
@@ -73,12 +178,19 @@ namespace meshfrac
                                   update_values | update_JxW_values);
           for (const auto &cell : tria.active_cell_iterators())
             if (!cell->is_artificial())
-              for (const auto v : cell->vertex_indices())
-                {
-                  const unsigned int i = cell->vertex_index(v);
-                  owner[i]   = std::min(owner[i], cell->subdomain_id());
-                  spacing[i] = std::max(spacing[i], longest_edge(cell));
-                }
+              {
+                const SymmetricTensor<2, dim> H =
+                  ellipsoids ? spacing_tensor<dim>(cell) :
+                               SymmetricTensor<2, dim>();
+                for (const auto v : cell->vertex_indices())
+                  {
+                    const unsigned int i = cell->vertex_index(v);
+                    owner[i]   = std::min(owner[i], cell->subdomain_id());
+                    spacing[i] = std::max(spacing[i], longest_edge(cell));
+                    if (ellipsoids)
+                      H_of_vertex[i].push_back(H);
+                  }
+              }
           for (const auto &cell : tria.active_cell_iterators())
             if (!cell->is_artificial())
               {
@@ -95,19 +207,32 @@ namespace meshfrac
               {
                 owned_positions.push_back(vertices[i]);
                 owned_volumes.push_back(volume[i]);
-                spacings.push_back(spacing[i]);
+                add_support(spacing[i],
+                            ellipsoids ? H_of_vertex[i] :
+                                         std::vector<SymmetricTensor<2, dim>>{});
                 vertices_of_owned.push_back(i);
               }
         }
 
-      for (double &h : spacings)
-        h *= parameters.support_factor;
       reinit(tria,
              std::move(owned_positions),
              std::move(owned_volumes),
-             std::move(spacings),
-             parameters.fallback_support_factor);
-      owned_vertices = std::move(vertices_of_owned);
+             std::move(owned_radii),
+             parameters.fallback_support_factor,
+             std::move(owned_stretches));
+      owned_vertices       = std::move(vertices_of_owned);
+      expected_per_support = Utilities::MPI::sum(expected_sum, communicator) /
+                             tria.n_global_active_cells();
+      if (!ellipsoids && expected_per_support > max_expected_per_sphere &&
+          Utilities::MPI::this_mpi_process(communicator) == 0)
+        std::cerr << "meshfrac: warning: EFG/Support shape = sphere: a "
+                  << "support is expected to hold "
+                  << static_cast<unsigned int>(expected_per_support)
+                  << " particles (more than " << max_expected_per_sphere
+                  << ": the longest cell edges set the radius; slow and "
+                  << "memory-hungry); set EFG/Support shape = ellipsoid, or "
+                  << "make the cells about cubic (Geometry/Mesh/Cells through "
+                  << "thickness, Cell size)" << std::endl;
     }
 
 
@@ -158,16 +283,21 @@ namespace meshfrac
       std::vector<Point<dim>>                          new_positions,
       std::vector<double>                              new_volumes,
       std::vector<double>                              new_radii,
-      const double                                     ghost_reach)
+      const double                                     ghost_reach,
+      std::vector<SymmetricTensor<2, dim>>             new_stretches)
     {
       communicator = tria.get_communicator();
       owned_vertices.clear();
       positions = std::move(new_positions);
       volumes   = std::move(new_volumes);
       radii     = std::move(new_radii);
+      stretches = std::move(new_stretches);
       n_owned   = positions.size();
+      if (stretches.empty())
+        stretches.assign(n_owned, unit_symmetric_tensor<dim>());
       AssertDimension(volumes.size(), n_owned);
       AssertDimension(radii.size(), n_owned);
+      AssertDimension(stretches.size(), n_owned);
 
       const types::global_dof_index n = n_owned;
       first_index                     = 0;
@@ -205,6 +335,8 @@ namespace meshfrac
     {
       const unsigned int my_rank =
         Utilities::MPI::this_mpi_process(communicator);
+      constexpr unsigned int n_stretch_components =
+        SymmetricTensor<2, dim>::n_independent_components;
       std::vector<double> my_boxes;
       for (const auto &box : region)
         for (unsigned int d = 0; d < dim; ++d)
@@ -235,7 +367,7 @@ namespace meshfrac
       for (unsigned int i = 0; i < n_owned; ++i)
         {
           const BoundingBox<dim> support =
-            box_around(positions[i], ghost_reach * radii[i]);
+            box_around(positions[i], ghost_reach * radii[i], stretches[i]);
           hits.clear();
           tree.query(bgi::intersects(support), std::back_inserter(hits));
           std::vector<unsigned int> ranks;
@@ -251,16 +383,20 @@ namespace meshfrac
                 buffer.push_back(positions[i][d]);
               buffer.push_back(volumes[i]);
               buffer.push_back(radii[i]);
+              for (unsigned int k = 0; k < n_stretch_components; ++k)
+                buffer.push_back(stretches[i].access_raw_entry(k));
             }
         }
 
       positions.resize(n_owned);
       volumes.resize(n_owned);
       radii.resize(n_owned);
+      stretches.resize(n_owned);
       global_indices.resize(n_owned);
       const auto received = Utilities::MPI::some_to_some(communicator, to_send);
       for (const auto &[rank, buffer] : received)
-        for (unsigned int b = 0; b < buffer.size(); b += dim + 3)
+        for (unsigned int b = 0; b < buffer.size();
+             b += dim + 3 + n_stretch_components)
           {
             global_indices.push_back(
               static_cast<types::global_dof_index>(buffer[b]));
@@ -270,6 +406,10 @@ namespace meshfrac
             positions.push_back(x);
             volumes.push_back(buffer[b + 1 + dim]);
             radii.push_back(buffer[b + 2 + dim]);
+            SymmetricTensor<2, dim> T;
+            for (unsigned int k = 0; k < n_stretch_components; ++k)
+              T.access_raw_entry(k) = buffer[b + 3 + dim + k];
+            stretches.push_back(T);
           }
 
       global_max_radius =

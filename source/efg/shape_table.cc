@@ -197,6 +197,8 @@ namespace meshfrac
       const ParticleSet<dim> &particles = search->get_particles();
       const Point<dim>       *positions = particles.get_positions().data();
       const double           *radii     = particles.get_support_radii().data();
+      const SymmetricTensor<2, dim> *stretches =
+        particles.get_support_stretches().data();
       const double            reach =
         search->enlargement() * particles.max_support_radius();
 
@@ -276,6 +278,7 @@ namespace meshfrac
                                     visible.data(),
                                     positions,
                                     radii,
+                                    stretches,
                                     1.,
                                     threshold,
                                     point_values.data(),
@@ -290,6 +293,7 @@ namespace meshfrac
                                    visible.data(),
                                    positions,
                                    radii,
+                                   stretches,
                                    search->enlargement(),
                                    threshold,
                                    point_values.data(),
@@ -305,6 +309,7 @@ namespace meshfrac
                                   visible.data(),
                                   positions,
                                   radii,
+                                  stretches,
                                   search->enlargement(),
                                   point_values.data(),
                                   point_gradients.data());

@@ -24,6 +24,20 @@ namespace meshfrac
         cell_centres
       };
 
+      /**
+       * The shape of the particles' supports (EFG/Support shape;
+       * doc/theory.md section 2.3).
+       */
+      enum class SupportShape
+      {
+        /// A ball of radius factor x the longest edge of the particle's
+        /// cells.
+        sphere,
+        /// An ellipsoid along the directions of the particle's cells with
+        /// semi-axes factor x the cell spacing in each direction.
+        ellipsoid
+      };
+
       /// Where the explicit solver integrates the internal force
       /// (EFG/Integration).
       enum class Integration
@@ -37,6 +51,9 @@ namespace meshfrac
       /// The names of the choices in the parameter file.
       static const ChoiceNames<ParticlePlacement> &
       particle_placement_names();
+      /// The names of the support shapes in the parameter file.
+      static const ChoiceNames<SupportShape> &
+      support_shape_names();
       /// The names of the integration choices in the parameter file.
       static const ChoiceNames<Integration> &
       integration_names();
@@ -44,6 +61,8 @@ namespace meshfrac
       /// Support radius = factor x local particle spacing (doc/theory.md
       /// section 2.3).
       double            support_factor     = 2.0;
+      /// The shape of the supports (EFG/Support shape).
+      SupportShape support_shape = SupportShape::sphere;
       /// Where the particles are (EFG/Particle placement).
       ParticlePlacement particle_placement = ParticlePlacement::mesh_vertices;
       /// Gauss points per direction on the background cells and faces.

@@ -2,6 +2,7 @@
 #define meshfrac_efg_mls_h
 
 #include <deal.II/base/point.h>
+#include <deal.II/base/symmetric_tensor.h>
 #include <deal.II/base/tensor.h>
 
 namespace meshfrac
@@ -46,8 +47,9 @@ namespace meshfrac
     /**
      * Linear-basis MLS shape functions and their gradients at one point
      * @p x from the @p n particles at @p positions[index[k]] with support
-     * radii @p radius_scale x @p radii[index[k]], all of which must be
-     * within their supports. The basis p = [1, (X - x)/rho] is shifted to x
+     * radii @p radius_scale x @p radii[index[k]] and stretches
+     * @p stretches[index[k]] (ParticleSet: the weight is
+     * w(|T (x - X)| / r)), all of which must be within their supports. The basis p = [1, (X - x)/rho] is shifted to x
      * and scaled by the largest radius rho, so that the moment matrix A is
      * O(1) and its reciprocal condition number is scale-free; the shift is
      * frozen for the differentiation, which is exact because the MLS
@@ -66,6 +68,7 @@ namespace meshfrac
                 const unsigned int       *index,
                 const dealii::Point<dim> *positions,
                 const double             *radii,
+                const dealii::SymmetricTensor<2, dim> *stretches,
                 double                    radius_scale,
                 double                    threshold,
                 double                   *values,
@@ -84,6 +87,7 @@ namespace meshfrac
                     const unsigned int       *index,
                     const dealii::Point<dim> *positions,
                     const double             *radii,
+                    const dealii::SymmetricTensor<2, dim> *stretches,
                     double                    radius_scale,
                     double                   *values,
                     dealii::Tensor<1, dim>   *gradients);

@@ -15,8 +15,9 @@ namespace meshfrac
      * Which particles' supports cover a point. The support boxes of all
      * local (owned and ghost) particles are packed into R-trees (deal.II's
      * pack_rtree, boost.geometry): building costs O(N log N), a query
-     * O(log N + k). Variable radii (graded meshes) are handled exactly: a
-     * box query is followed by the ball test |x - X_I| < scale r_I. One
+     * O(log N + k). Variable radii (graded meshes) and ellipsoids are handled
+     * exactly: a box query is followed by the test |T_I (x - X_I)| < scale
+     * r_I (ParticleSet). One
      * tree holds the regular supports, a second the supports enlarged by
      * the fallback factor.
      */

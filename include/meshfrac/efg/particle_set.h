@@ -5,6 +5,7 @@
 #include <deal.II/base/index_set.h>
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/point.h>
+#include <deal.II/base/symmetric_tensor.h>
 #include <deal.II/distributed/tria.h>
 #include <meshfrac/efg/efg_parameters.h>
 #include <vector>
@@ -18,9 +19,14 @@ namespace meshfrac
      * indices 0 .. n_locally_owned()-1) followed by the ghost particles
      * (owned elsewhere, but inside the support region of a locally owned
      * background cell). For every particle: position, volume (the volumes of
-     * all owned particles partition the material volume), support radius and
-     * global index. Locally owned particles have contiguous global indices;
-     * the degrees of freedom of global particle I are dim*I + c.
+     * all owned particles partition the material volume), support and global
+     * index. Locally owned particles have contiguous global indices; the
+     * degrees of freedom of global particle I are dim*I + c.
+     *
+     * A support is the ellipsoid |T (x - X)| < r of the particle at X: its
+     * radius r is the largest semi-axis, its stretch T a symmetric tensor
+     * with eigenvalues r / a_k >= 1 along the semi-axes a_k (the identity
+     * for a sphere, EFGParameters::SupportShape; doc/theory.md section 2.3).
      *
      * Ghosts: every rank publishes boxes covering its locally owned cells;
      * a particle whose (fallback-enlarged) support box meets a box of rank
@@ -43,14 +49,17 @@ namespace meshfrac
        * Replace the locally owned particles (e.g. by a perturbed cloud in a
        * test) and exchange the ghosts for the region of the locally owned
        * cells of @p tria. @p ghost_reach is the factor by which the support
-       * boxes are enlarged for the ghost exchange. Collective.
+       * boxes are enlarged for the ghost exchange. @p support_stretches are
+       * the stretches of the supports (empty: spheres). Collective.
        */
       void
       reinit(const dealii::parallel::distributed::Triangulation<dim> &tria,
              std::vector<dealii::Point<dim>>                          positions,
              std::vector<double>                                      volumes,
              std::vector<double> support_radii,
-             double              ghost_reach);
+             double              ghost_reach,
+             std::vector<dealii::SymmetricTensor<2, dim>> support_stretches =
+               {});
 
       /// Number of locally owned particles.
       unsigned int
@@ -94,7 +103,7 @@ namespace meshfrac
         return volumes[i];
       }
 
-      /// Support radius of local particle @p i [m].
+      /// Support radius (the largest semi-axis) of local particle @p i [m].
       double
       support_radius(const unsigned int i) const
       {
@@ -106,6 +115,33 @@ namespace meshfrac
       get_support_radii() const
       {
         return radii;
+      }
+
+      /// Support stretch T of local particle @p i (the identity for a sphere).
+      const dealii::SymmetricTensor<2, dim> &
+      support_stretch(const unsigned int i) const
+      {
+        return stretches[i];
+      }
+
+      /// All support stretches (owned, then ghosts).
+      const std::vector<dealii::SymmetricTensor<2, dim>> &
+      get_support_stretches() const
+      {
+        return stretches;
+      }
+
+      /**
+       * The mean number of particles per support that the background cells
+       * let expect (support volume / cell volume, averaged over the locally
+       * owned cells of all ranks; build() only). A support holding more than
+       * a few hundred particles makes the shape tables and the static
+       * solver's matrix large (doc/theory.md section 2.3).
+       */
+      double
+      expected_particles_per_support() const
+      {
+        return expected_per_support;
       }
 
       /// Global index of local particle @p i.
@@ -178,9 +214,11 @@ namespace meshfrac
       dealii::types::global_dof_index n_total           = 0;
       dealii::types::global_dof_index first_index       = 0;
       double                          global_max_radius = 0;
+      double                          expected_per_support = 0;
       std::vector<dealii::Point<dim>> positions;
       std::vector<double>             volumes;
       std::vector<double>             radii;
+      std::vector<dealii::SymmetricTensor<2, dim>> stretches;
       std::vector<dealii::types::global_dof_index> global_indices;
       std::vector<dealii::BoundingBox<dim>>        region;
       /// Per locally owned particle its mesh vertex (particles on the mesh
