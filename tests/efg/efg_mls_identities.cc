@@ -34,58 +34,6 @@ using namespace meshfrac;
 
 namespace
 {
-  /// Largest violation of the four identities over all points of a table.
-  std::array<double, 4>
-  identity_errors(const EFG::ShapeTable<3>  &table,
-                  const EFG::ParticleSet<3> &particles,
-                  const double               radius)
-  {
-    const double          length = 1.2; // the size of the box
-    std::array<double, 4> worst  = {{0, 0, 0, 0}};
-    EFG::EFGValues<3>     values(table);
-    for (unsigned int g = 0; g < table.n_groups(); ++g)
-      {
-        values.reinit_group(g);
-        const auto indices = values.particle_indices();
-        for (unsigned int q = 0; q < values.n_quadrature_points(); ++q)
-          {
-            double       sum_n = 0;
-            Point<3>     sum_nx;
-            Tensor<1, 3> sum_grad;
-            Tensor<2, 3> sum_x_grad;
-            const auto   s = values.support(q);
-            for (unsigned int k = 0; k < s.n; ++k)
-              {
-                const Point<3> &x = particles.position(indices[s.local[k]]);
-                sum_n += s.values[k];
-                sum_nx += s.values[k] * x;
-                sum_grad += s.gradients[k];
-                sum_x_grad += outer_product(Tensor<1, 3>(x), s.gradients[k]);
-              }
-            // The dense FEValues-like view must agree with the sparse one.
-            double dense_sum = 0;
-            for (unsigned int i = 0; i < values.n_particles(); ++i)
-              dense_sum += values.shape_value(i, q);
-            // NaN-propagating maxima: a NaN fails the checks.
-            using meshfrac_test::nan_max;
-            worst[0] =
-              nan_max(worst[0],
-                      nan_max(std::abs(sum_n - 1), std::abs(dense_sum - 1)));
-            worst[1] =
-              nan_max(worst[1], (sum_nx - values.quadrature_point(q)).norm());
-            worst[2] = nan_max(worst[2], radius * sum_grad.norm());
-            worst[3] =
-              nan_max(worst[3],
-                      radius *
-                        (sum_x_grad - unit_symmetric_tensor<3>()).norm() /
-                        length);
-          }
-      }
-    for (double &w : worst)
-      w = meshfrac_test::nan_max_over_ranks(w, MPI_COMM_WORLD);
-    return worst;
-  }
-
   void
   check_cloud(meshfrac_test::Log &log, const std::string &placement)
   {
@@ -125,7 +73,7 @@ namespace
                                       std::make_pair("boundary face", &faces)})
       {
         const auto report = table->conditioning().reduce(MPI_COMM_WORLD);
-        const auto errors = identity_errors(*table, particles, 2.2 * 0.2);
+        const auto errors = meshfrac_test::identity_errors(*table, particles, 2.2 * 0.2, 1.2);
         log << "  " << name << " points: " << report.n_points << ", fallbacks: "
             << report.n_enlarged + report.n_shepard + report.n_removed
             << ", smallest rcond " << std::setprecision(2) << report.min_rcond

@@ -1,12 +1,18 @@
 #ifndef meshfrac_tests_efg_test_tools_h
 #define meshfrac_tests_efg_test_tools_h
 
-// Helpers shared by the EFG tests: a deterministic irregular particle cloud.
+// Helpers shared by the EFG tests: a deterministic irregular particle cloud
+// and the MLS identities.
 
+#include <array>
 #include <cmath>
 #include <deal.II/base/point.h>
+#include <meshfrac/efg/efg_values.h>
 #include <meshfrac/efg/particle_set.h>
+#include <meshfrac/efg/shape_table.h>
 #include <vector>
+
+#include "tests.h"
 
 namespace meshfrac_test
 {
@@ -58,6 +64,63 @@ namespace meshfrac_test
         radii.push_back(particles.support_radius(i));
       }
     particles.reinit(tria, positions, volumes, radii, ghost_reach);
+  }
+
+  /**
+   * Largest violation of the four MLS identities over all points of a
+   * table, on all ranks: |sum N - 1|, |sum N X - x|, r |sum grad N| and
+   * r |sum X (x) grad N - I| / @p length, with @p radius r the unit of the
+   * gradients and @p length the size of the domain (the unit of the last).
+   */
+  inline std::array<double, 4>
+  identity_errors(const meshfrac::EFG::ShapeTable<3>  &table,
+                  const meshfrac::EFG::ParticleSet<3> &particles,
+                  const double                         radius,
+                  const double                         length)
+  {
+    using namespace dealii;
+    std::array<double, 4>       worst = {{0, 0, 0, 0}};
+    meshfrac::EFG::EFGValues<3> values(table);
+    for (unsigned int g = 0; g < table.n_groups(); ++g)
+      {
+        values.reinit_group(g);
+        const auto indices = values.particle_indices();
+        for (unsigned int q = 0; q < values.n_quadrature_points(); ++q)
+          {
+            double       sum_n = 0;
+            Point<3>     sum_nx;
+            Tensor<1, 3> sum_grad;
+            Tensor<2, 3> sum_x_grad;
+            const auto   s = values.support(q);
+            for (unsigned int k = 0; k < s.n; ++k)
+              {
+                const Point<3> &x = particles.position(indices[s.local[k]]);
+                sum_n += s.values[k];
+                sum_nx += s.values[k] * x;
+                sum_grad += s.gradients[k];
+                sum_x_grad += outer_product(Tensor<1, 3>(x), s.gradients[k]);
+              }
+            // The dense FEValues-like view must agree with the sparse one.
+            double dense_sum = 0;
+            for (unsigned int i = 0; i < values.n_particles(); ++i)
+              dense_sum += values.shape_value(i, q);
+            // NaN-propagating maxima: a NaN fails the checks.
+            worst[0] =
+              nan_max(worst[0],
+                      nan_max(std::abs(sum_n - 1), std::abs(dense_sum - 1)));
+            worst[1] =
+              nan_max(worst[1], (sum_nx - values.quadrature_point(q)).norm());
+            worst[2] = nan_max(worst[2], radius * sum_grad.norm());
+            worst[3] =
+              nan_max(worst[3],
+                      radius *
+                        (sum_x_grad - unit_symmetric_tensor<3>()).norm() /
+                        length);
+          }
+      }
+    for (double &w : worst)
+      w = nan_max_over_ranks(w, MPI_COMM_WORLD);
+    return worst;
   }
 } // namespace meshfrac_test
 
