@@ -14,9 +14,9 @@ namespace meshfrac_test
 {
   /**
    * The thick wall of issue 18, without notch, @p length long: OD 41.3 mm,
-   * a 6 mm wall with 2 cells through it (3 mm) and 1 mm cells around (at
-   * the outer surface; 0.7 mm at the inner) and along: aspect ratio
-   * 3 .. 4.2.
+   * a 6 mm wall with 2 cells through it (3 mm), 111 cells around (1.17 mm
+   * at the outer surface, 0.83 mm at the inner) and 1 mm cells along:
+   * aspect ratio 2.6 .. 3.6.
    */
   inline meshfrac::Geometry::GeometryParameters
   thick_wall_geometry(const double length)
@@ -35,7 +35,7 @@ namespace meshfrac_test
   /// Write the gmsh tube of @p geometry (rank 0, tube.msh) and read it
   /// into @p tria. Collective.
   inline void
-  mesh_tube(const meshfrac::Geometry::GeometryParameters      &geometry,
+  mesh_tube(const meshfrac::Geometry::GeometryParameters    &geometry,
             dealii::parallel::distributed::Triangulation<3> &tria)
   {
     meshfrac::run_on_root(tria.get_communicator(), [&]() {

@@ -166,7 +166,9 @@ namespace meshfrac
           "particle) is solved by a sparse direct factorisation (MUMPS, "
           "else KLU), a larger one by CG with Trilinos ML. The wide EFG "
           "stencils of a thin wall make ML coarsen poorly: CG then needs "
-          "hundreds of iterations or more.");
+          "hundreds of iterations or more; spheres of hundreds of particles "
+          "(flat cells, Support shape) may not converge at all, ellipsoids "
+          "converge in about 80.");
       }
       prm.leave_subsection();
     }
@@ -179,8 +181,7 @@ namespace meshfrac
       prm.enter_subsection("EFG");
       {
         support_factor = prm.get_double("Support factor");
-        support_shape =
-          support_shape_names().parse(prm.get("Support shape"));
+        support_shape  = support_shape_names().parse(prm.get("Support shape"));
         particle_placement =
           particle_placement_names().parse(prm.get("Particle placement"));
         quadrature_order      = prm.get_integer("Quadrature order");

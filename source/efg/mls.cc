@@ -26,8 +26,7 @@ namespace meshfrac
       {
         const Tensor<1, dim> d = stretch * (x - particle);
         const double         s = d.norm() / radius;
-        gradient               = (quartic_spline_derivative_over_s(s) /
-                    (radius * radius)) *
+        gradient = (quartic_spline_derivative_over_s(s) / (radius * radius)) *
                    (stretch * d);
         return quartic_spline(s);
       }
@@ -37,17 +36,17 @@ namespace meshfrac
 
     template <int dim>
     bool
-    compute_mls(const Point<dim>   &x,
-                const unsigned int  n,
-                const unsigned int *index,
-                const Point<dim>   *positions,
-                const double       *radii,
+    compute_mls(const Point<dim>              &x,
+                const unsigned int             n,
+                const unsigned int            *index,
+                const Point<dim>              *positions,
+                const double                  *radii,
                 const SymmetricTensor<2, dim> *stretches,
-                const double        radius_scale,
-                const double        threshold,
-                double             *values,
-                Tensor<1, dim>     *gradients,
-                double             &rcond)
+                const double                   radius_scale,
+                const double                   threshold,
+                double                        *values,
+                Tensor<1, dim>                *gradients,
+                double                        &rcond)
     {
       using Vector = Eigen::Matrix<double, dim + 1, 1>;
       using Matrix = Eigen::Matrix<double, dim + 1, dim + 1>;
@@ -75,14 +74,13 @@ namespace meshfrac
       for (unsigned int k = 0; k < n; ++k)
         {
           Tensor<1, dim> dw;
-          const double   w =
-            weight(x,
-                   positions[index[k]],
-                   radius_scale * radii[index[k]],
-                   stretches[index[k]],
-                   dw);
-          const Vector p  = basis(k);
-          const Matrix pp = p * p.transpose();
+          const double   w  = weight(x,
+                                  positions[index[k]],
+                                  radius_scale * radii[index[k]],
+                                  stretches[index[k]],
+                                  dw);
+          const Vector   p  = basis(k);
+          const Matrix   pp = p * p.transpose();
           A += w * pp;
           for (unsigned int d = 0; d < dim; ++d)
             dA[d] += dw[d] * pp;
@@ -104,15 +102,14 @@ namespace meshfrac
       for (unsigned int k = 0; k < n; ++k)
         {
           Tensor<1, dim> dw;
-          const double   w =
-            weight(x,
-                   positions[index[k]],
-                   radius_scale * radii[index[k]],
-                   stretches[index[k]],
-                   dw);
-          const Vector p  = basis(k);
-          const double gp = gamma.dot(p);
-          values[k]       = w * gp;
+          const double   w  = weight(x,
+                                  positions[index[k]],
+                                  radius_scale * radii[index[k]],
+                                  stretches[index[k]],
+                                  dw);
+          const Vector   p  = basis(k);
+          const double   gp = gamma.dot(p);
+          values[k]         = w * gp;
           for (unsigned int d = 0; d < dim; ++d)
             gradients[k][d] = dw[d] * gp + w * dgamma[d].dot(p);
         }
@@ -123,15 +120,15 @@ namespace meshfrac
 
     template <int dim>
     void
-    compute_shepard(const Point<dim>   &x,
-                    const unsigned int  n,
-                    const unsigned int *index,
-                    const Point<dim>   *positions,
-                    const double       *radii,
+    compute_shepard(const Point<dim>              &x,
+                    const unsigned int             n,
+                    const unsigned int            *index,
+                    const Point<dim>              *positions,
+                    const double                  *radii,
                     const SymmetricTensor<2, dim> *stretches,
-                    const double        radius_scale,
-                    double             *values,
-                    Tensor<1, dim>     *gradients)
+                    const double                   radius_scale,
+                    double                        *values,
+                    Tensor<1, dim>                *gradients)
     {
       double         sum = 0;
       Tensor<1, dim> dsum;

@@ -69,14 +69,13 @@ namespace meshfrac
         SymmetricTensor<2, dim> mean;
         for (const auto &H : H_cells)
           mean += H;
-        const auto axes = eigenvectors(mean);
+        const auto              axes = eigenvectors(mean);
         std::array<double, dim> semi_axes;
         for (unsigned int k = 0; k < dim; ++k)
           {
             double square = 0;
             for (const auto &H : H_cells)
-              square =
-                std::max(square, axes[k].second * (H * axes[k].second));
+              square = std::max(square, axes[k].second * (H * axes[k].second));
             semi_axes[k] = factor * std::sqrt(square);
           }
         const double r = *std::max_element(semi_axes.begin(), semi_axes.end());
@@ -106,13 +105,12 @@ namespace meshfrac
       const parallel::distributed::Triangulation<dim> &tria,
       const EFGParameters                             &parameters)
     {
-      std::vector<Point<dim>>   owned_positions;
-      std::vector<unsigned int> vertices_of_owned;
-      std::vector<double>       owned_volumes, owned_radii;
+      std::vector<Point<dim>>              owned_positions;
+      std::vector<unsigned int>            vertices_of_owned;
+      std::vector<double>                  owned_volumes, owned_radii;
       std::vector<SymmetricTensor<2, dim>> owned_stretches;
-      const types::subdomain_id            my_rank =
-        tria.locally_owned_subdomain();
-      const bool ellipsoids =
+      const types::subdomain_id my_rank = tria.locally_owned_subdomain();
+      const bool                ellipsoids =
         parameters.support_shape == EFGParameters::SupportShape::ellipsoid;
       const double factor = parameters.support_factor;
 
@@ -153,9 +151,10 @@ namespace meshfrac
             owned_positions.push_back(cell->center());
             owned_volumes.push_back(cell->measure());
             add_support(longest_edge(cell),
-                        ellipsoids ? std::vector<SymmetricTensor<2, dim>>{
-                                       spacing_tensor<dim>(cell)} :
-                                     std::vector<SymmetricTensor<2, dim>>{});
+                        ellipsoids ?
+                          std::vector<SymmetricTensor<2, dim>>{
+                            spacing_tensor<dim>(cell)} :
+                          std::vector<SymmetricTensor<2, dim>>{});
           }
       else
         {
@@ -167,7 +166,7 @@ namespace meshfrac
           const unsigned int               n_vertices = tria.n_vertices();
           std::vector<types::subdomain_id> owner(n_vertices,
                                                  numbers::invalid_subdomain_id);
-          std::vector<double>  spacing(n_vertices, 0), volume(n_vertices, 0);
+          std::vector<double> spacing(n_vertices, 0), volume(n_vertices, 0);
           std::vector<std::vector<SymmetricTensor<2, dim>>> H_of_vertex(
             ellipsoids ? n_vertices : 0);
           const MappingQ1<dim> mapping;
@@ -179,9 +178,9 @@ namespace meshfrac
           for (const auto &cell : tria.active_cell_iterators())
             if (!cell->is_artificial())
               {
-                const SymmetricTensor<2, dim> H =
-                  ellipsoids ? spacing_tensor<dim>(cell) :
-                               SymmetricTensor<2, dim>();
+                const SymmetricTensor<2, dim> H = ellipsoids ?
+                                                    spacing_tensor<dim>(cell) :
+                                                    SymmetricTensor<2, dim>();
                 for (const auto v : cell->vertex_indices())
                   {
                     const unsigned int i = cell->vertex_index(v);
@@ -208,8 +207,9 @@ namespace meshfrac
                 owned_positions.push_back(vertices[i]);
                 owned_volumes.push_back(volume[i]);
                 add_support(spacing[i],
-                            ellipsoids ? H_of_vertex[i] :
-                                         std::vector<SymmetricTensor<2, dim>>{});
+                            ellipsoids ?
+                              H_of_vertex[i] :
+                              std::vector<SymmetricTensor<2, dim>>{});
                 vertices_of_owned.push_back(i);
               }
         }

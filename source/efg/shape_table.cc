@@ -199,7 +199,7 @@ namespace meshfrac
       const double           *radii     = particles.get_support_radii().data();
       const SymmetricTensor<2, dim> *stretches =
         particles.get_support_stretches().data();
-      const double            reach =
+      const double reach =
         search->enlargement() * particles.max_support_radius();
 
       std::vector<unsigned int> new_group_particle_start = {0},

@@ -678,6 +678,15 @@ namespace meshfrac
                   << " unknowns; EFG/Direct solver limit = "
                   << parameters.direct_solver_limit
                   << " selects the direct solver up to that size)";
+          // Spheres on flat cells hold hundreds of particles: ML coarsens
+          // the wide stencils poorly (doc/theory.md section 2.3).
+          if (parameters.support_shape ==
+              EFG::EFGParameters::SupportShape::sphere)
+            message << "; a support is expected to hold "
+                    << static_cast<unsigned int>(
+                         particle_set.expected_particles_per_support())
+                    << " particles: EFG/Support shape = ellipsoid holds "
+                    << "about 34 on any cells";
           throw std::runtime_error(message.str());
         }
     }

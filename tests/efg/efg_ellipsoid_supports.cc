@@ -1,7 +1,7 @@
 // Supports on the cells of a thick wall (issue 18; doc/theory.md section 2.3,
 // doc/verification.md section 4.1): a tube of OD 41.3 mm with a 6 mm wall,
-// 2 cells through it (3 mm) and 1 mm cells around and along (0.7 .. 1 mm
-// around: aspect ratio 3 .. 4.2), 4 mm long; particles on the vertices,
+// 2 cells through it (3 mm), 0.83 .. 1.17 mm around and 1 mm along (aspect
+// ratio 2.6 .. 3.6), 4 mm long; particles on the vertices,
 // support factor 2, 2x2x2 Gauss points and the boundary-face points.
 //
 // Neighbours. A support of volume V_s holds about V_s / V_cell particles
@@ -10,7 +10,7 @@
 // by the 6 mm wall to about a half; ellipsoid: semi-axes 2 x the spacing
 // in each direction, V_s / V_cell = 4/3 pi 2^3 = 33.5 for any cell shape.
 // Required: the expected counts (ParticleSet, uncut) equal these to 10% (the
-// cells are not boxes: 3 .. 4.2); the mean number of particles per
+// cells are not boxes, and their edges vary); the mean number of particles per
 // quadrature point below 40 with ellipsoids (33.5 in the interior, fewer at
 // the surfaces that cut the supports; observed: printed) and above 100 with
 // spheres (the issue: hundreds); the largest below 60 with ellipsoids.
@@ -48,15 +48,15 @@ namespace
   {
     unsigned int largest = 0;
     for (unsigned int q = 0; q < table.n_points(); ++q)
-      largest = std::max(largest, table.entry_start[q + 1] - table.entry_start[q]);
+      largest =
+        std::max(largest, table.entry_start[q + 1] - table.entry_start[q]);
     const double n_entries =
       Utilities::MPI::sum(static_cast<double>(table.n_entries()),
                           MPI_COMM_WORLD);
     const double n_points =
       Utilities::MPI::sum(static_cast<double>(table.n_points()),
                           MPI_COMM_WORLD);
-    return {n_entries / n_points,
-            Utilities::MPI::max(largest, MPI_COMM_WORLD)};
+    return {n_entries / n_points, Utilities::MPI::max(largest, MPI_COMM_WORLD)};
   }
 } // namespace
 
@@ -73,7 +73,8 @@ main(int argc, char **argv)
   for (const auto shape : {EFG::EFGParameters::SupportShape::sphere,
                            EFG::EFGParameters::SupportShape::ellipsoid})
     {
-      const bool ellipsoid = shape == EFG::EFGParameters::SupportShape::ellipsoid;
+      const bool ellipsoid =
+        shape == EFG::EFGParameters::SupportShape::ellipsoid;
       const std::string name =
         EFG::EFGParameters::support_shape_names().name(shape);
       EFG::EFGParameters parameters;
@@ -88,7 +89,7 @@ main(int argc, char **argv)
       faces.reinit_boundary_faces(tria, parameters.quadrature_order);
       faces.compute(search, nullptr, parameters.conditioning_threshold);
 
-      const double expected = particles.expected_particles_per_support();
+      const double expected      = particles.expected_particles_per_support();
       const auto [mean, largest] = particles_per_point(cells);
       log << name << ": " << particles.n_global()
           << " particles, largest support radius [mm] "
@@ -109,11 +110,12 @@ main(int argc, char **argv)
       log.check(mean < 40, "ellipsoid: fewer than 40 particles per point");
       log.check(largest < 60, "ellipsoid: at most 60 particles per point");
 
-      for (const auto &[what, table] : {std::make_pair("cell", &cells),
-                                        std::make_pair("boundary face", &faces)})
+      for (const auto &[what, table] :
+           {std::make_pair("cell", &cells),
+            std::make_pair("boundary face", &faces)})
         {
           const auto report = table->conditioning().reduce(MPI_COMM_WORLD);
-          auto errors =
+          auto       errors =
             meshfrac_test::identity_errors(*table,
                                            particles,
                                            particles.max_support_radius(),
@@ -122,8 +124,8 @@ main(int argc, char **argv)
           log << "  " << what << " points: " << report.n_points
               << ", fallbacks: "
               << report.n_enlarged + report.n_shepard + report.n_removed
-              << ", smallest rcond " << std::setprecision(2)
-              << report.min_rcond << std::setprecision(8) << '\n';
+              << ", smallest rcond " << std::setprecision(2) << report.min_rcond
+              << std::setprecision(8) << '\n';
           log.check(!report.any_flagged(),
                     std::string(what) + ": no fallback needed");
           log.check(report.min_rcond > 1e-4,

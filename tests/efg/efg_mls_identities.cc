@@ -73,7 +73,8 @@ namespace
                                       std::make_pair("boundary face", &faces)})
       {
         const auto report = table->conditioning().reduce(MPI_COMM_WORLD);
-        const auto errors = meshfrac_test::identity_errors(*table, particles, 2.2 * 0.2, 1.2);
+        const auto errors =
+          meshfrac_test::identity_errors(*table, particles, 2.2 * 0.2, 1.2);
         log << "  " << name << " points: " << report.n_points << ", fallbacks: "
             << report.n_enlarged + report.n_shepard + report.n_removed
             << ", smallest rcond " << std::setprecision(2) << report.min_rcond

@@ -4,6 +4,8 @@
 // Helpers shared by the EFG tests: a deterministic irregular particle cloud
 // and the MLS identities.
 
+#include "tests.h"
+
 #include <array>
 #include <cmath>
 #include <deal.II/base/point.h>
@@ -11,8 +13,6 @@
 #include <meshfrac/efg/particle_set.h>
 #include <meshfrac/efg/shape_table.h>
 #include <vector>
-
-#include "tests.h"
 
 namespace meshfrac_test
 {

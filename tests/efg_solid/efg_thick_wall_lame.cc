@@ -1,9 +1,9 @@
 // The thick-walled tube of issue 18 under internal pressure (open ends,
 // Lame; doc/verification.md section 2.1) with ellipsoidal supports
 // (EFG/Support shape = ellipsoid, doc/theory.md section 2.3): OD 41.3 mm, a
-// 6 mm wall with 2 cells through it (3 mm) and 1 mm cells around and along
-// (aspect ratio 3 .. 4.2), 6 mm long; p = 10 MPa, E = 69 GPa, nu = 0.33, all
-// six rigid-body modes free and removed.
+// 6 mm wall with 2 cells through it (3 mm), 0.83 .. 1.17 mm around and 1 mm
+// along (aspect ratio 2.6 .. 3.6), 6 mm long; p = 10 MPa, E = 69 GPa, nu =
+// 0.33, all six rigid-body modes free and removed.
 //
 // Solved twice: by the direct solver and by CG + ML (EFG/Direct solver
 // limit = 0), the static solver's iterative path. Required:
@@ -18,8 +18,9 @@
 //   outer surface and u_r = A' r + B' / r curves through the wall, resolved
 //   by 2 cells of 3 mm: linear MLS with supports of 6 mm through the wall
 //   leave an error of order (h / r)^2 ~ 3% of the curvature term at worst
-//   (observed: printed, well below); the faceted circles (chord angle
-//   2.8 deg) move the face midpoints by 3e-4 of the radius.
+//   (observed: u_r 0.22%, the hoop stress, which needs the radial
+//   gradient, 1.9%); the faceted circles (chord angle 3.2 deg) move the
+//   face midpoints by 4e-4 of the radius.
 
 #include "lame_tube_tools.h"
 #include "tests.h"
@@ -45,7 +46,7 @@ main(int argc, char **argv)
   parallel::distributed::Triangulation<3> tria(MPI_COMM_WORLD);
   meshfrac_test::mesh_tube(geometry, tria);
 
-  const double E = 69e9, nu = 0.33, p = 10e6;
+  const double                           E = 69e9, nu = 0.33, p = 10e6;
   std::vector<meshfrac_test::LameErrors> runs;
   for (const unsigned int limit : {30000U, 0U})
     {

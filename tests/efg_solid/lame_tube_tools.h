@@ -4,16 +4,16 @@
 // The static EFG solution of an open-ended tube under internal pressure
 // against Lame's (doc/verification.md section 2.1) at mid-wall points.
 
+#include "tests.h"
+
 #include <cmath>
-#include <iomanip>
 #include <deal.II/base/numbers.h>
 #include <deal.II/base/point.h>
 #include <deal.II/base/tensor.h>
+#include <iomanip>
 #include <meshfrac/efg_solid/efg_static_solver.h>
 #include <meshfrac/geometry/geometry_parameters.h>
 #include <vector>
-
-#include "tests.h"
 
 namespace meshfrac_test
 {
@@ -37,7 +37,7 @@ namespace meshfrac_test
    * length). NaN-propagating maxima: a NaN fails the checks. Collective.
    */
   inline LameErrors
-  lame_mid_wall_errors(const meshfrac::EFGSolid::EFGStaticSolver &solver,
+  lame_mid_wall_errors(const meshfrac::EFGSolid::EFGStaticSolver    &solver,
                        const meshfrac::Geometry::GeometryParameters &geometry,
                        const double                                  E,
                        const double                                  nu,
@@ -67,9 +67,9 @@ namespace meshfrac_test
         const Tensor<1, 3> e_r({0., points[k][1] / r, points[k][2] / r});
         const Tensor<1, 3> e_theta({0., -points[k][2] / r, points[k][1] / r});
         const auto         sigma = solver.stress(grad_u[k]);
-        errors.u                 = nan_max(errors.u,
-                           std::abs(u[k] * e_r - errors.u_exact) /
-                             errors.u_exact);
+        errors.u =
+          nan_max(errors.u,
+                  std::abs(u[k] * e_r - errors.u_exact) / errors.u_exact);
         errors.hoop =
           nan_max(errors.hoop,
                   std::abs(e_theta * (sigma * e_theta) - errors.hoop_exact) /

@@ -31,8 +31,8 @@ namespace meshfrac
      */
     template <int dim>
     inline dealii::BoundingBox<dim>
-    box_around(const dealii::Point<dim>                &x,
-               const double                             radius,
+    box_around(const dealii::Point<dim>              &x,
+               const double                           radius,
                const dealii::SymmetricTensor<2, dim> &T)
     {
       const dealii::SymmetricTensor<2, dim> T_inverse = dealii::invert(T);

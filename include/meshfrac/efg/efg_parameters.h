@@ -60,7 +60,7 @@ namespace meshfrac
 
       /// Support radius = factor x local particle spacing (doc/theory.md
       /// section 2.3).
-      double            support_factor     = 2.0;
+      double support_factor = 2.0;
       /// The shape of the supports (EFG/Support shape).
       SupportShape support_shape = SupportShape::sphere;
       /// Where the particles are (EFG/Particle placement).

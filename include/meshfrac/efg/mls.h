@@ -49,12 +49,12 @@ namespace meshfrac
      * @p x from the @p n particles at @p positions[index[k]] with support
      * radii @p radius_scale x @p radii[index[k]] and stretches
      * @p stretches[index[k]] (ParticleSet: the weight is
-     * w(|T (x - X)| / r)), all of which must be within their supports. The basis p = [1, (X - x)/rho] is shifted to x
-     * and scaled by the largest radius rho, so that the moment matrix A is
-     * O(1) and its reciprocal condition number is scale-free; the shift is
-     * frozen for the differentiation, which is exact because the MLS
-     * functions do not depend on the shift. No particle volume enters the
-     * weights.
+     * w(|T (x - X)| / r)), all of which must be within their supports. The
+     * basis p = [1, (X - x)/rho] is shifted to x and scaled by the largest
+     * radius rho, so that the moment matrix A is O(1) and its reciprocal
+     * condition number is scale-free; the shift is frozen for the
+     * differentiation, which is exact because the MLS functions do not depend
+     * on the shift. No particle volume enters the weights.
      *
      * Returns false (and leaves @p values and @p gradients undefined) if
      * n < dim + 1, A is not positive definite, or the 1-norm estimate of its
@@ -63,17 +63,17 @@ namespace meshfrac
      */
     template <int dim>
     bool
-    compute_mls(const dealii::Point<dim> &x,
-                unsigned int              n,
-                const unsigned int       *index,
-                const dealii::Point<dim> *positions,
-                const double             *radii,
+    compute_mls(const dealii::Point<dim>              &x,
+                unsigned int                           n,
+                const unsigned int                    *index,
+                const dealii::Point<dim>              *positions,
+                const double                          *radii,
                 const dealii::SymmetricTensor<2, dim> *stretches,
-                double                    radius_scale,
-                double                    threshold,
-                double                   *values,
-                dealii::Tensor<1, dim>   *gradients,
-                double                   &rcond);
+                double                                 radius_scale,
+                double                                 threshold,
+                double                                *values,
+                dealii::Tensor<1, dim>                *gradients,
+                double                                &rcond);
 
     /**
      * Shepard functions N_I = w_I / sum_J w_J and their gradients (the
@@ -82,15 +82,15 @@ namespace meshfrac
      */
     template <int dim>
     void
-    compute_shepard(const dealii::Point<dim> &x,
-                    unsigned int              n,
-                    const unsigned int       *index,
-                    const dealii::Point<dim> *positions,
-                    const double             *radii,
+    compute_shepard(const dealii::Point<dim>              &x,
+                    unsigned int                           n,
+                    const unsigned int                    *index,
+                    const dealii::Point<dim>              *positions,
+                    const double                          *radii,
                     const dealii::SymmetricTensor<2, dim> *stretches,
-                    double                    radius_scale,
-                    double                   *values,
-                    dealii::Tensor<1, dim>   *gradients);
+                    double                                 radius_scale,
+                    double                                *values,
+                    dealii::Tensor<1, dim>                *gradients);
   } // namespace EFG
 } // namespace meshfrac
 

@@ -53,13 +53,13 @@ namespace meshfrac
        * the stretches of the supports (empty: spheres). Collective.
        */
       void
-      reinit(const dealii::parallel::distributed::Triangulation<dim> &tria,
-             std::vector<dealii::Point<dim>>                          positions,
-             std::vector<double>                                      volumes,
-             std::vector<double> support_radii,
-             double              ghost_reach,
-             std::vector<dealii::SymmetricTensor<2, dim>> support_stretches =
-               {});
+      reinit(
+        const dealii::parallel::distributed::Triangulation<dim> &tria,
+        std::vector<dealii::Point<dim>>                          positions,
+        std::vector<double>                                      volumes,
+        std::vector<double>                                      support_radii,
+        double                                                   ghost_reach,
+        std::vector<dealii::SymmetricTensor<2, dim>> support_stretches = {});
 
       /// Number of locally owned particles.
       unsigned int
@@ -209,11 +209,11 @@ namespace meshfrac
       void
       exchange_ghosts(double ghost_reach);
 
-      MPI_Comm                        communicator      = MPI_COMM_WORLD;
-      unsigned int                    n_owned           = 0;
-      dealii::types::global_dof_index n_total           = 0;
-      dealii::types::global_dof_index first_index       = 0;
-      double                          global_max_radius = 0;
+      MPI_Comm                        communicator         = MPI_COMM_WORLD;
+      unsigned int                    n_owned              = 0;
+      dealii::types::global_dof_index n_total              = 0;
+      dealii::types::global_dof_index first_index          = 0;
+      double                          global_max_radius    = 0;
       double                          expected_per_support = 0;
       std::vector<dealii::Point<dim>> positions;
       std::vector<double>             volumes;
