@@ -96,13 +96,6 @@ namespace meshfrac
                     material.model_names().name(material.model) +
                     " is not available with it (set Material/Model = "
                     "elastic)");
-    require_input(!fracture.enable ||
-                    parameters.efg.integration ==
-                      EFG::EFGParameters::Integration::cell_gauss,
-                  "Fracture/Enable = true needs EFG/Integration = cell Gauss "
-                  "(the crack facets go through failed quadrature points; "
-                  "with Integration = particles they would go through the "
-                  "particles)");
     const auto &output = parameters.output;
     require_input((output.checkpoint_interval == 0 &&
                    output.checkpoint_wall_time == 0) ||

@@ -73,7 +73,9 @@ namespace meshfrac
     EFGExplicitSystem::set_up_integration(const EFG::EFGParameters &parameters,
                                           const EFG::Visibility<3> *visibility)
     {
-      if (parameters.integration == EFG::EFGParameters::Integration::particles)
+      nodal_integration =
+        parameters.integration == EFG::EFGParameters::Integration::particles;
+      if (nodal_integration)
         {
           // Nodal integration: the owned particles with their volumes.
           std::vector<Point<3>> positions;
@@ -561,12 +563,17 @@ namespace meshfrac
     void
     EFGExplicitSystem::deactivate(const unsigned int q)
     {
-      Assert(!stabilisation,
-             ExcMessage("Points of the stabilised nodal integration cannot "
-                        "be deactivated (fracture needs cell Gauss points)"));
-      if (active[q])
-        deactivated_energy +=
-          material->stored_energy_density(states[q]) * cells.JxW[q];
+      if (!active[q])
+        return;
+      // Its stored energy, and that of its stabilisation, leave with it.
+      deactivated_energy +=
+        material->stored_energy_density(states[q]) * cells.JxW[q];
+      if (stabilisation)
+        {
+          if (u_ghosted.size() > 0)
+            deactivated_energy += stabilisation->point_energy(q, u_ghosted);
+          stabilisation->deactivate(q);
+        }
       active[q]                  = false;
       states[q].kirchhoff_stress = 0;
       P[q]                       = 0;
@@ -578,10 +585,19 @@ namespace meshfrac
     EFGExplicitSystem::rebuild_near(const std::vector<BoundingBox<3>> &regions,
                                     const double conditioning_ratio)
     {
-      Assert(!stabilisation,
-             ExcMessage("The stabilised nodal integration does not support "
-                        "cracks (fracture needs cell Gauss points)"));
+      // The stabilisation energy changes with the fits of the rebuilt
+      // points: the cut releases the stabilisation that acted across it
+      // (separation energy, as a failed point's). (When a checkpoint is
+      // restored, the fracture model rebuilds before serialize() reads the
+      // account, which holds it.)
+      const bool book = stabilisation && u_ghosted.size() > 0;
+      if (book)
+        deactivated_energy += stabilisation->energy(u_ghosted);
       const unsigned int n_rebuilt = cells.update(regions);
+      if (stabilisation)
+        stabilisation->reinit(active);
+      if (book)
+        deactivated_energy -= stabilisation->energy(u_ghosted);
       inner_pressure->rebuild_near(regions);
       if (u_ghosted.size() > 0)
         coefficients.deformation_gradients(cells, u_ghosted, F_old);
@@ -591,6 +607,10 @@ namespace meshfrac
              cells.status[q] == EFG::MLSStatus::removed ||
              cells.rcond[q] < conditioning_ratio * initial_rcond[q]))
           deactivate(q);
+      // The points deactivated since the last rebuild (by the fracture
+      // model, then above) leave the diagonal.
+      if (stabilisation)
+        stabilisation->assemble_diagonal();
       return n_rebuilt;
     }
 
@@ -604,8 +624,14 @@ namespace meshfrac
         initialize_vector(u_ghosted);
       archive &u_ghosted &F_old &F_new &P &active &states &plastic_increment
         &plastic_work_local &deactivated_energy;
-      if (archive.loading())
-        u_ghosted.update_ghost_values();
+      if (!archive.loading())
+        return;
+      u_ghosted.update_ghost_values();
+      // The fracture model has restored the shape functions near its cuts
+      // (rebuild_near()) before this: the stabilisation follows them and
+      // the restored failed points.
+      if (stabilisation)
+        stabilisation->reinit(active);
     }
 
 

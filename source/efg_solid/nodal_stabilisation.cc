@@ -21,15 +21,26 @@ namespace meshfrac
       : cells(cell_table)
       , particles(particles)
       , coefficients(coefficients)
+      , modulus(modulus)
+      , neighbours(neighbours)
     {
+      coefficients.initialize_vector(diagonal);
+      reinit(std::vector<bool>(cells.n_points(), true));
+    }
+
+
+
+    void
+    NodalStabilisation::reinit(const std::vector<bool> &active)
+    {
+      AssertDimension(active.size(), cells.n_points());
       // The nearest particles first: the sums run over the first n_fit
       // entries of each point.
       if (neighbours > 0)
-        cell_table.put_nearest_entries_first(neighbours);
-      fit.assign(cells.n_points(), LinearFit());
-      coefficients.initialize_vector(diagonal);
+        cells.put_nearest_entries_first(neighbours);
       index_entries();
-      initialize_fits(neighbours, modulus);
+      initialize_fits(active);
+      assemble_diagonal();
     }
 
 
@@ -54,12 +65,11 @@ namespace meshfrac
 
 
     void
-    NodalStabilisation::initialize_fits(const unsigned int neighbours,
-                                        const double       modulus)
+    NodalStabilisation::initialize_fits(const std::vector<bool> &active)
     {
       // Per entry dX_J = X_J - X, per point the constant sums and
-      // c = 2 alpha M V / sum_J |dX_J|^2, per particle the diagonal sum
-      // over the points whose sums hold it of c.
+      // c = 2 alpha M V / sum_J |dX_J|^2.
+      fit.assign(cells.n_points(), LinearFit());
       for (unsigned int q = 0; q < cells.n_points(); ++q)
         {
           const unsigned int n =
@@ -74,14 +84,33 @@ namespace meshfrac
               fit[q].s1 += dX;
               fit[q].s2 += outer_product(dX, dX);
             }
-          const double m     = trace(fit[q].s2);
-          fit[q].coefficient = m > 0 ? 2 * modulus * cells.JxW[q] / m : 0;
-          for (unsigned int e = cells.entry_start[q];
-               e < cells.entry_start[q] + fit[q].n_fit;
-               ++e)
-            for (unsigned int c = 0; c < 3; ++c)
-              diagonal.local_element(entry_dof[e] + c) += fit[q].coefficient;
+          const double m = trace(fit[q].s2);
+          fit[q].coefficient =
+            active[q] && m > 0 ? 2 * modulus * cells.JxW[q] / m : 0;
         }
+    }
+
+
+
+    void
+    NodalStabilisation::deactivate(const unsigned int q)
+    {
+      fit[q].coefficient = 0;
+    }
+
+
+
+    void
+    NodalStabilisation::assemble_diagonal()
+    {
+      // Per particle the sum of c over the points whose sums hold it.
+      diagonal = 0;
+      for (unsigned int q = 0; q < cells.n_points(); ++q)
+        for (unsigned int e = cells.entry_start[q];
+             e < cells.entry_start[q] + fit[q].n_fit;
+             ++e)
+          for (unsigned int c = 0; c < 3; ++c)
+            diagonal.local_element(entry_dof[e] + c) += fit[q].coefficient;
       diagonal.compress(VectorOperation::add);
     }
 
@@ -173,33 +202,38 @@ namespace meshfrac
     double
     NodalStabilisation::energy(const DistributedVector &u) const
     {
-      // c / 2 = alpha M V / m per point, z_J directly from the fit of the
-      // point's F and u_h (not from the sums that gather() keeps).
       double total = 0;
       for (unsigned int q = 0; q < cells.n_points(); ++q)
-        {
-          Tensor<2, 3> G;
-          Tensor<1, 3> u_h;
-          for (unsigned int e = cells.entry_start[q];
-               e < cells.entry_start[q + 1];
-               ++e)
-            {
-              const Tensor<1, 3> uJ =
-                ParticleCoefficients::coefficient_at(u, entry_dof[e]);
-              G += outer_product(uJ, cells.gradients[e]);
-              u_h += cells.values[e] * uJ;
-            }
-          double sum = 0;
-          for (unsigned int e = cells.entry_start[q];
-               e < cells.entry_start[q] + fit[q].n_fit;
-               ++e)
-            sum +=
-              (ParticleCoefficients::coefficient_at(u, entry_dof[e]) - u_h -
-               G * (particles.position(entry_particle[e]) - cells.points[q]))
-                .norm_square();
-          total += 0.5 * fit[q].coefficient * sum;
-        }
+        total += point_energy(q, u);
       return total;
+    }
+
+
+
+    double
+    NodalStabilisation::point_energy(const unsigned int       q,
+                                     const DistributedVector &u) const
+    {
+      // c / 2 = alpha M V / m, z_J directly from the fit of the point's F
+      // and u_h (not from the sums that gather() keeps).
+      Tensor<2, 3> G;
+      Tensor<1, 3> u_h;
+      for (unsigned int e = cells.entry_start[q]; e < cells.entry_start[q + 1];
+           ++e)
+        {
+          const Tensor<1, 3> uJ =
+            ParticleCoefficients::coefficient_at(u, entry_dof[e]);
+          G += outer_product(uJ, cells.gradients[e]);
+          u_h += cells.values[e] * uJ;
+        }
+      double sum = 0;
+      for (unsigned int e = cells.entry_start[q];
+           e < cells.entry_start[q] + fit[q].n_fit;
+           ++e)
+        sum += (ParticleCoefficients::coefficient_at(u, entry_dof[e]) - u_h -
+                G * (particles.position(entry_particle[e]) - cells.points[q]))
+                 .norm_square();
+      return 0.5 * fit[q].coefficient * sum;
     }
 
 

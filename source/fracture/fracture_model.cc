@@ -65,6 +65,15 @@ namespace meshfrac
       /// facet size, so that one layer of points cracks.
       constexpr double band_factor = 0.25;
 
+      /// The same band where the points are the particles (nodal
+      /// integration): a little more than half the particle spacing for the
+      /// default facet size, so that the rows of particles on both sides of
+      /// a crack's plane between them (0.5 spacings off) can extend it, and
+      /// the next rows (1.5 spacings) cannot. Only for the shielding: the
+      /// particles off a facet's plane are not on it (deactivate_points_on()
+      /// keeps band_factor).
+      constexpr double particle_band_factor = 0.6;
+
       /// Below this fraction of the critical value in every raw stress the
       /// smoothed stress is not computed (see may_meet_criterion()).
       constexpr double smoothing_margin = 0.8;
@@ -345,7 +354,9 @@ namespace meshfrac
           if (std::abs((facet.centre - host_facet.centre) *
                        host_facet.normal) <= host_facet.radius &&
               std::abs((x - facet.centre) * facet.normal) >
-                band_factor * facet.radius)
+                (body.points_are_particles() ? particle_band_factor :
+                                               band_factor) *
+                  facet.radius)
             return true;
         }
       x -= ((x - host_facet.centre) * host_facet.normal) * host_facet.normal;
@@ -489,6 +500,7 @@ namespace meshfrac
               }
             else
               insert(facet_of(record, time),
+                     true,
                      record[9] == rank ? static_cast<unsigned int>(record[10]) :
                                          numbers::invalid_unsigned_int,
                      record[11] != 0,
@@ -538,7 +550,7 @@ namespace meshfrac
     {
       std::vector<BoundingBox<3>> regions;
       for (const CrackFacet &facet : facets)
-        insert(facet, numbers::invalid_unsigned_int, true, regions);
+        insert(facet, false, numbers::invalid_unsigned_int, true, regions);
       rebuild(regions, all_facets.size(), false);
       return regions.size();
     }
@@ -547,6 +559,7 @@ namespace meshfrac
 
     void
     FractureModel::insert(CrackFacet                   facet,
+                          const bool                   at_failed_point,
                           const unsigned int           failed_point,
                           const bool                   may_nucleate,
                           std::vector<BoundingBox<3>> &regions)
@@ -567,13 +580,24 @@ namespace meshfrac
       // Away from cracks and obstacles only a flaw starts a crack.
       if (host == numbers::invalid_unsigned_int && !obstacle && !may_nucleate)
         return;
+      // In the plane of the crack it extends (shielded() moved it there).
+      bool in_plane = host != numbers::invalid_unsigned_int;
       if (obstacle)
         {
           const double offset =
             (facet.centre - obstacle->point) * obstacle->normal;
           if (std::abs(offset) <= 0.5 * facet.radius)
-            facet.centre -= offset * obstacle->normal;
+            {
+              facet.centre -= offset * obstacle->normal;
+              in_plane = true;
+            }
         }
+      // The plane of a new crack through a failed particle (nodal
+      // integration) would leave the particle visible from both faces,
+      // bridging them: it passes half the shielding band beside it (the
+      // particle stays in the band: one layer of points fails).
+      if (at_failed_point && !in_plane && body.points_are_particles())
+        facet.centre += 0.5 * band_factor * facet.radius * facet.normal;
       BoundingBox<3> box(std::make_pair(facet.centre, facet.centre));
       const auto     add = [&](const auto &triangles) {
         for (const auto &triangle : triangles)

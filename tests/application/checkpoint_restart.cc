@@ -10,7 +10,9 @@
 // printed digits: the checkpoint holds the whole state, so the resumed run
 // takes the same floating-point operations. Both fracture models: cohesive
 // bonds (their opening history) and the crack-tip model (its tips and
-// segments). Also: a checkpoint of another parameters.prm and one of another
+// segments); and the cohesive one with nodal integration (EFG/Integration =
+// particles: the stabilisation is rebuilt for the restored cuts and failed
+// points). Also: a checkpoint of another parameters.prm and one of another
 // number of ranks are refused with one line.
 
 #include "checkpoint_test_tools.h"
@@ -18,6 +20,7 @@
 #include <deal.II/base/mpi.h>
 #include <meshfrac/application/program.h>
 #include <meshfrac/application/simulation.h>
+#include <tuple>
 
 namespace
 {
@@ -58,17 +61,32 @@ main(int argc, char **argv)
   meshfrac_test::Log                       log;
   const double                             end_time = 8e-6, interval = 3e-6;
 
-  for (const std::string propagation : {"stress", "crack tip opening angle"})
+  for (const auto &[tag, propagation, integration] :
+       {std::make_tuple("cohesive", "stress", "cell Gauss"),
+        std::make_tuple("tips", "crack tip opening angle", "cell Gauss"),
+        std::make_tuple("nodal", "stress", "particles")})
     {
-      const std::string tag  = propagation == "stress" ? "cohesive" : "tips";
-      const std::string full = "full_" + tag, resumed = "resumed_" + tag;
+      const std::string full    = std::string("full_") + tag,
+                        resumed = std::string("resumed_") + tag;
       log << "# " << tag << '\n';
       if (root())
         {
           fs::remove_all(full);
           fs::remove_all(resumed);
-          std::ofstream(full + ".prm") << meshfrac_test::cracking_tube_prm(
-            full, propagation, end_time, interval);
+          std::ofstream(full + ".prm")
+            << meshfrac_test::cracking_tube_prm(full,
+                                                propagation,
+                                                end_time,
+                                                interval)
+            << "subsection EFG\n  set Integration = " << integration
+            << "\nend\n"
+            // The particles at the notch root peak lower than the Gauss
+            // points next to it (measured: a factor 2 starts the crack at
+            // 8 us): 1.5 starts it before the checkpoint at 6 us.
+            << (std::string(integration) == "particles" ?
+                  "subsection Fracture\n  set Critical stress factor = "
+                  "1.5\nend\n" :
+                  "");
         }
       MPI_Barrier(MPI_COMM_WORLD);
       std::string error;

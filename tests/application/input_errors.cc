@@ -132,11 +132,6 @@ main(int argc, char **argv)
                   "Fracture/Fracture energy and Fracture/Flaw spacing are "
                   "for the EFG bonds");
   check_bad_input(log,
-                  "nodal_with_fracture",
-                  "subsection EFG\n  set Integration = particles\nend\n" +
-                    mesh_only,
-                  "Fracture/Enable = true needs EFG/Integration = cell Gauss");
-  check_bad_input(log,
                   "negative_stabilisation",
                   "subsection EFG\n  set Stabilisation factor = -1\nend\n" +
                     mesh_only,

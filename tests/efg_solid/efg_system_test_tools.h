@@ -9,6 +9,7 @@
 #include <deal.II/base/tensor.h>
 #include <deal.II/distributed/tria.h>
 #include <memory>
+#include <meshfrac/efg/visibility.h>
 #include <meshfrac/efg_solid/efg_explicit_system.h>
 #include <meshfrac/loading/pressure_history.h>
 #include <meshfrac/material/material_model.h>
@@ -28,17 +29,19 @@ namespace meshfrac_test
 
   /**
    * An EFGExplicitSystem on @p tria with the EFG parameters @p efg, the
-   * material @p material, no load, free ends.
+   * material @p material, no load, free ends, the obstacles of
+   * @p visibility (none if null; it must outlive the system).
    */
   inline std::unique_ptr<meshfrac::EFGSolid::EFGExplicitSystem>
   make_system(const dealii::parallel::distributed::Triangulation<3> &tria,
               const meshfrac::EFG::EFGParameters                    &efg,
-              const meshfrac::Material::MaterialParameters          &material)
+              const meshfrac::Material::MaterialParameters          &material,
+              const meshfrac::EFG::Visibility<3> *visibility = nullptr)
   {
     return std::make_unique<meshfrac::EFGSolid::EFGExplicitSystem>(
       tria,
       efg,
-      nullptr,
+      visibility,
       meshfrac::Material::create_material_model(material),
       std::make_unique<NoPressure>(),
       false,
@@ -49,11 +52,12 @@ namespace meshfrac_test
   inline std::unique_ptr<meshfrac::EFGSolid::EFGExplicitSystem>
   make_elastic_system(
     const dealii::parallel::distributed::Triangulation<3> &tria,
-    const meshfrac::EFG::EFGParameters                    &efg)
+    const meshfrac::EFG::EFGParameters                    &efg,
+    const meshfrac::EFG::Visibility<3>                    *visibility = nullptr)
   {
     meshfrac::Material::MaterialParameters material;
     material.model = meshfrac::Material::MaterialParameters::Model::elastic;
-    return make_system(tria, efg, material);
+    return make_system(tria, efg, material, visibility);
   }
 
   /// Set the coefficients of the owned particles to the field @p u.

@@ -58,6 +58,15 @@
 //   the end, ten times the bound; with the cohesive bonds their energy is
 //   10%); the work balance cannot see it.
 //
+// - nodal integration: the same ring with EFG/Integration = particles (the
+//   failed points are the particles, 3 through the wall; the stabilisation
+//   follows the cuts): the checks above with the same bounds, which do not
+//   depend on the integration (the ring solution, the scattered critical
+//   stress; for Grady's estimate a crack band of a row of particles of
+//   spacing w = 2 mm, the Cell size, as the row of Gauss points; the
+//   account includes the stabilisation energy, and that released by
+//   failed points and by cuts).
+//
 // - fracture energy: the same ring with Fracture energy G_c = 30 kJ/m^2
 //   (cohesive bonds, Fracture::CohesiveBonds). Once its cracks have opened
 //   beyond delta_c (this coarse mesh: all of them; 11 fragments) the
@@ -113,76 +122,88 @@ main(int argc, char **argv)
     return R / c * std::asin(stress / (rho * c * v0));
   };
 
-  const auto statistics = meshfrac_test::read_csv("result/statistics.csv");
-  const std::vector<double> &time = statistics[0], &internal = statistics[4],
-                            &fragments    = statistics[8],
-                            &energy_error = statistics[9],
-                            &facets       = statistics[13];
+  // The checks of a run without fracture energy, written to @p directory.
+  const auto check_run = [&](const std::string &directory) {
+    const auto statistics = meshfrac_test::read_csv(directory + "/statistics.csv");
+    const std::vector<double> &time = statistics[0], &internal = statistics[4],
+                              &fragments    = statistics[8],
+                              &energy_error = statistics[9],
+                              &facets       = statistics[13];
 
-  std::ifstream     summary_file("result/summary.json");
-  std::stringstream summary;
-  summary << summary_file.rdbuf();
-  const std::string key   = "\"first_failure_time\": ";
-  const auto        where = summary.str().find(key);
-  const double      first_failure =
-    where == std::string::npos ?
-           0. :
-           std::stod(summary.str().substr(where + key.size()));
+    std::ifstream     summary_file(directory + "/summary.json");
+    std::stringstream summary;
+    summary << summary_file.rdbuf();
+    const std::string key   = "\"first_failure_time\": ";
+    const auto        where = summary.str().find(key);
+    const double      first_failure =
+      where == std::string::npos ?
+             0. :
+             std::stod(summary.str().substr(where + key.size()));
 
-  unsigned int before = 0;
-  while (before + 1 < time.size() && facets[before + 1] == 0)
-    ++before;
-  const double expected_energy =
-    volume * std::pow(hoop_stress(time[before]), 2) / (2 * E);
-  log << std::setprecision(3) << "internal energy at t = " << time[before] * 1e6
-      << " us (before the first failure) / V sigma(t)^2 / (2 E): "
-      << internal[before] / expected_energy << '\n';
-  log.check(std::abs(internal[before] / expected_energy - 1) <= 0.03,
-            "hoop stress history of the breathing ring (3%)");
+    unsigned int before = 0;
+    while (before + 1 < time.size() && facets[before + 1] == 0)
+      ++before;
+    const double expected_energy =
+      volume * std::pow(hoop_stress(time[before]), 2) / (2 * E);
+    log << std::setprecision(3) << "internal energy at t = " << time[before] * 1e6
+        << " us (before the first failure) / V sigma(t)^2 / (2 E): "
+        << internal[before] / expected_energy << '\n';
+    log.check(std::abs(internal[before] / expected_energy - 1) <= 0.03,
+              "hoop stress history of the breathing ring (3%)");
 
-  const double earliest =
-    0.99 * time_of((1 - scatter) * sigma_c * inner_radius / R);
-  const double latest =
-    1.01 * time_of((1 + scatter) * sigma_c * outer_radius / R);
-  log << "first failure [us]: " << first_failure * 1e6 << " (window "
-      << earliest * 1e6 << " .. " << latest * 1e6
-      << "; sigma_c R / (E v0) = " << sigma_c * R / (E * v0) * 1e6
-      << ", ring solution at R " << time_of(sigma_c) * 1e6 << ")\n";
-  log.check(first_failure >= earliest && first_failure <= latest,
-            "first failure when the ring's hoop stress reaches the scattered "
-            "critical stress");
+    const double earliest =
+      0.99 * time_of((1 - scatter) * sigma_c * inner_radius / R);
+    const double latest =
+      1.01 * time_of((1 + scatter) * sigma_c * outer_radius / R);
+    log << "first failure [us]: " << first_failure * 1e6 << " (window "
+        << earliest * 1e6 << " .. " << latest * 1e6
+        << "; sigma_c R / (E v0) = " << sigma_c * R / (E * v0) * 1e6
+        << ", ring solution at R " << time_of(sigma_c) * 1e6 << ")\n";
+    log.check(first_failure >= earliest && first_failure <= latest,
+              "first failure when the ring's hoop stress reaches the scattered "
+              "critical stress");
 
-  const unsigned int count         = fragments.back();
-  unsigned int       settled_since = time.size() - 1;
-  while (settled_since > 0 && fragments[settled_since - 1] == count)
-    --settled_since;
-  // Grady's (1988) estimate with the crack-band fracture energy (above).
-  const double band_width = 2e-3;
-  const double K          = sigma_c * std::sqrt(band_width / 2);
-  const double grady_size =
-    std::pow(std::sqrt(24.) * K / (rho * c * v0 / R), 2. / 3.);
-  const double grady_count = 2 * M_PI * R / grady_size;
-  log << "fragments at " << time.back() * 1e6 << " us: " << count
-      << ", the same since " << time[settled_since] * 1e6
-      << " us; Grady's fragment size [mm] " << grady_size * 1e3
-      << ", count N_G " << grady_count << '\n';
-  log.check(count >= 8 && count <= 2 * grady_count,
-            "fragment count within 8 (re-loading bound) .. 2 N_G (Grady's "
-            "estimate)");
-  log.check(time.back() - time[settled_since] >= 2e-6,
-            "fragment count settled over the last 2 us");
+    const unsigned int count         = fragments.back();
+    unsigned int       settled_since = time.size() - 1;
+    while (settled_since > 0 && fragments[settled_since - 1] == count)
+      --settled_since;
+    // Grady's (1988) estimate with the crack-band fracture energy (above).
+    const double band_width = 2e-3;
+    const double K          = sigma_c * std::sqrt(band_width / 2);
+    const double grady_size =
+      std::pow(std::sqrt(24.) * K / (rho * c * v0 / R), 2. / 3.);
+    const double grady_count = 2 * M_PI * R / grady_size;
+    log << "fragments at " << time.back() * 1e6 << " us: " << count
+        << ", the same since " << time[settled_since] * 1e6
+        << " us; Grady's fragment size [mm] " << grady_size * 1e3
+        << ", count N_G " << grady_count << '\n';
+    log.check(count >= 8 && count <= 2 * grady_count,
+              "fragment count within 8 (re-loading bound) .. 2 N_G (Grady's "
+              "estimate)");
+    log.check(time.back() - time[settled_since] >= 2e-6,
+              "fragment count settled over the last 2 us");
 
-  const double largest_error =
-    std::accumulate(energy_error.begin(), energy_error.end(), 0., meshfrac_test::nan_max);
-  const double account = meshfrac_test::largest_account_error(statistics);
-  log << std::scientific << std::setprecision(1)
-      << "largest energy error / peak energy: " << largest_error << '\n'
-      << std::fixed << std::setprecision(4)
-      << "largest independent account error / peak energy: " << 100 * account
-      << "%\n";
-  log.check(largest_error < 1e-3, "energy balance holds after fracture");
-  log.check(account < 2.5e-3,
-            "independent energy account holds after fracture (0.25%)");
+    const double largest_error =
+      std::accumulate(energy_error.begin(), energy_error.end(), 0., meshfrac_test::nan_max);
+    const double account = meshfrac_test::largest_account_error(statistics);
+    log << std::scientific << std::setprecision(1)
+        << "largest energy error / peak energy: " << largest_error << '\n'
+        << std::fixed << std::setprecision(4)
+        << "largest independent account error / peak energy: " << 100 * account
+        << "%\n";
+    log.check(largest_error < 1e-3, "energy balance holds after fracture");
+    log.check(account < 2.5e-3,
+              "independent energy account holds after fracture (0.25%)");
+  };
+  check_run("result");
+
+  // The same ring with nodal integration.
+  meshfrac_test::run_meshfrac(input.str() + "set Output directory = nodal\n"
+                                            "subsection EFG\n"
+                                            "  set Integration = particles\n"
+                                            "end\n");
+  log << "nodal integration (EFG/Integration = particles):\n";
+  check_run("nodal");
 
   // The same ring with a fracture energy.
   const double G_c = 3e4;

@@ -47,6 +47,10 @@ namespace meshfrac_test
     double       traction  = 500e6; // at the end of the ramp [Pa]
     double       ramp_time = 20e-6;
     double       end_time  = 12e-6;
+    /// EFG/Integration: cell Gauss points or the particles (nodal, with
+    /// the default stabilisation).
+    meshfrac::EFG::EFGParameters::Integration integration =
+      meshfrac::EFG::EFGParameters::Integration::cell_gauss;
     double
     spacing() const
     {
@@ -132,6 +136,7 @@ namespace meshfrac_test
         }
 
       meshfrac::EFG::EFGParameters efg;
+      efg.integration = setup.integration;
       material.model = meshfrac::Material::MaterialParameters::Model::elastic;
       meshfrac::Loading::LoadingParameters loading;
       loading.model =

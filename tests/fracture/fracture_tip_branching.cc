@@ -109,6 +109,11 @@ namespace
       return 0;
     }
     bool
+    points_are_particles() const override
+    {
+      return false;
+    }
+    bool
     is_active(unsigned int) const override
     {
       return true;

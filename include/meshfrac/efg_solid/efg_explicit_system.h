@@ -59,11 +59,13 @@ namespace meshfrac
      * radial motion stays free).
      *
      * Fracture (Fracture::FractureModel) works through the
-     * Fracture::CrackableBody interface, whose points are the cell
-     * quadrature points: the stress at them, deactivate() for a failed
-     * point (its stress is zero from then on; the particles keep their
-     * mass), the smoothed stress (ParticleProjection) and rebuild_near()
-     * when crack facets have been added to the visibility.
+     * Fracture::CrackableBody interface, whose points are the quadrature
+     * points (the cell Gauss points, or the particles with nodal
+     * integration): the stress at them, deactivate() for a failed point
+     * (its stress, and its stabilisation, are zero from then on; the
+     * particles keep their mass), the smoothed stress (ParticleProjection)
+     * and rebuild_near() when crack facets have been added to the
+     * visibility (the stabilisation follows the new shape functions).
      *
      * Stable time step: min over the background cells of the shortest edge
      * (the particle spacing for particles on the mesh vertices) divided by
@@ -208,11 +210,24 @@ namespace meshfrac
       }
 
       bool
+      points_are_particles() const override
+      {
+        return nodal_integration;
+      }
+
+      bool
       is_active(const unsigned int q) const override
       {
         return active[q];
       }
 
+      /**
+       * Point @p q carries no stress from now on; its stored energy (and
+       * with nodal integration its stabilisation energy, whose coefficient
+       * becomes zero) goes to the separation energy. The stabilisation's
+       * diagonal follows at the next rebuild_near() (collective), which the
+       * fracture model calls after every insertion of facets.
+       */
       void
       deactivate(unsigned int q) override;
 
@@ -263,8 +278,11 @@ namespace meshfrac
        * particles: Shepard functions or none, or a reciprocal condition
        * number below @p conditioning_ratio times the point's initial one
        * (the gradients of such a fit, and the stiffness, are large: the
-       * time step would not be stable). Returns the number of rebuilt cell
-       * groups on this rank.
+       * time step would not be stable). With nodal integration the
+       * stabilisation is rebuilt from the new functions (fits over the
+       * visible particles only); the change of its energy, the
+       * stabilisation the cut releases, goes to the separation energy.
+       * Returns the number of rebuilt groups on this rank. Collective.
        */
       unsigned int
       rebuild_near(const std::vector<dealii::BoundingBox<3>> &regions,
@@ -427,6 +445,8 @@ namespace meshfrac
       ParticleProjection                       projection;
       std::unique_ptr<Material::MaterialModel> material;
       std::optional<FollowerPressure>          inner_pressure;
+      /// EFG/Integration = particles: the points are the owned particles.
+      bool nodal_integration = false;
       /// Nodal integration only (if its factor is positive).
       std::optional<NodalStabilisation>  stabilisation;
       TimeIntegration::DistributedVector mass;
@@ -439,7 +459,8 @@ namespace meshfrac
       std::vector<std::function<Fracture::ParticleForceEnergy()>>
         particle_force_energies;
       /// The stored energy of the points deactivated on this rank, at their
-      /// deactivation [J].
+      /// deactivation, and the stabilisation energy released by the cuts
+      /// [J].
       double                            deactivated_energy = 0;
       std::vector<dealii::Tensor<1, 3>> particle_force;
       /// Owned particles whose axial coefficient is held at zero.

@@ -29,6 +29,13 @@ namespace meshfrac
      * Per step the system calls gather() at every point (the deformation
      * gradient and, in the same pass, the deviation sums), scatter() at
      * every point after the material update, and add_diagonal_force() once.
+     *
+     * Cracks: the sums run over the entries of the point's shape functions,
+     * which the visibility cuts, so the fit of a point next to a crack uses
+     * only the particles it sees and no stabilisation stiffness acts across
+     * a crack facet. After the shape functions have changed
+     * (ShapeTable::update()) reinit() rebuilds the whole state; a failed
+     * point (deactivate()) has no stabilisation.
      */
     class NodalStabilisation
     {
@@ -40,13 +47,38 @@ namespace meshfrac
        * orders the entries of every point by distance
        * (ShapeTable::put_nearest_entries_first()), then the constant sums of
        * the linear fit of every point and the diagonal of the force. The
-       * three arguments must outlive this object.
+       * three arguments must outlive this object. Collective.
        */
       NodalStabilisation(EFG::ShapeTable<3>         &cells,
                          const EFG::ParticleSet<3>  &particles,
                          const ParticleCoefficients &coefficients,
                          double                      modulus,
                          unsigned int                neighbours);
+
+      /**
+       * Rebuild the state from the current shape functions (after
+       * ShapeTable::update(), which may move the entries of every point):
+       * the nearest entries first again, the index of the entries, the
+       * fits of all points, with a zero coefficient for the points that are
+       * not @p active, and the diagonal. A point whose entries did not
+       * change gets bitwise the same fit (the reordering keeps an ordered
+       * point as it is). Collective.
+       */
+      void
+      reinit(const std::vector<bool> &active);
+
+      /**
+       * Point @p q has no stabilisation from now on (a failed point): its
+       * coefficient is zero at once; the diagonal follows at the next
+       * assemble_diagonal() (collective: it reaches the particles of other
+       * ranks), which must come before the next force computation.
+       */
+      void
+      deactivate(unsigned int q);
+
+      /// The diagonal from the points' current coefficients. Collective.
+      void
+      assemble_diagonal();
 
       /**
        * The deformation gradient of point @p q from the ghosted displacement
@@ -83,6 +115,12 @@ namespace meshfrac
       double
       energy(const TimeIntegration::DistributedVector &u) const;
 
+      /// The stabilisation energy of point @p q alone at the ghosted
+      /// displacement @p u (a term of energy()).
+      double
+      point_energy(unsigned int                              q,
+                   const TimeIntegration::DistributedVector &u) const;
+
     private:
       /// Per point: the linear fit data of the stabilisation.
       struct LinearFit
@@ -104,15 +142,19 @@ namespace meshfrac
       void
       index_entries();
 
-      /// Per point the constant sums of its fit and its coefficient c for
-      /// the penalty modulus @p modulus, per particle the diagonal.
+      /// Per point the constant sums of its fit and its coefficient c (zero
+      /// if the point is not @p active).
       void
-      initialize_fits(unsigned int neighbours, double modulus);
+      initialize_fits(const std::vector<bool> &active);
 
-      const EFG::ShapeTable<3>   &cells;
+      EFG::ShapeTable<3>         &cells;
       const EFG::ParticleSet<3>  &particles;
       const ParticleCoefficients &coefficients;
-      std::vector<LinearFit>      fit;
+      /// The penalty modulus alpha M.
+      const double modulus;
+      /// EFG/Stabilisation neighbours (0: the whole support).
+      const unsigned int     neighbours;
+      std::vector<LinearFit> fit;
       /// Per entry: the local particle and its vector element (component 0).
       std::vector<unsigned int> entry_particle, entry_dof;
       /// Per particle: the sum of the stabilisation coefficients c of the

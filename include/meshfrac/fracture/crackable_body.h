@@ -94,6 +94,16 @@ namespace meshfrac
       virtual unsigned int
       n_local_points() const = 0;
 
+      /**
+       * Are the points the particles (nodal integration) rather than points
+       * between them (cell Gauss points)? A crack facet through a failed
+       * point would then pass through a particle, which the visibility
+       * leaves visible from both faces (a segment that ends on a facet is
+       * not blocked): the fracture model moves such a facet off the point.
+       */
+      virtual bool
+      points_are_particles() const = 0;
+
       /// Reference position of local point @p q.
       virtual const dealii::Point<3> &
       reference_point(unsigned int q) const = 0;

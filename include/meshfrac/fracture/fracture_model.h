@@ -21,8 +21,9 @@ namespace meshfrac
     /**
      * Fracture of a CrackableBody (the EFG solid) by the cracking-particle /
      * visibility idea (doc/theory.md section 4). Every Evaluation interval
-     * steps, evaluate() checks the criterion at the active points (the cell
-     * quadrature points of the EFG solid) of each rank: the max principal
+     * steps, evaluate() checks the criterion at the active points (the
+     * quadrature points of the EFG solid: cell Gauss points or, with nodal
+     * integration, the particles) of each rank: the max principal
      * value of the smoothed Cauchy stress (CrackableBody::smoothed_stresses(),
      * the stress at the particles as in the paper, interpolated) reaching
      * Critical stress factor x yield stress (or the equivalent plastic
@@ -39,14 +40,21 @@ namespace meshfrac
      *    principal direction of the smoothed stress (mapped to the reference
      * configuration), of radius Facet size factor x the mean support radius
      * there. Facets of neighbouring failed points overlap, so that a
-     * propagating crack is one connected surface.
+     * propagating crack is one connected surface. If the points are the
+     * particles (CrackableBody::points_are_particles()) the first facet of
+     * a new crack is moved by r_f / 8 along its normal: a particle on a
+     * facet would be visible from both faces and bridge them; the failed
+     * particle stays within the band of the shielding below, whose
+     * extensions of the crack lie in its plane.
      *
      * Shielding: near a crack tip the max principal stress peaks off the
      * crack's plane (at about +-60 degrees in the LEFM tip field), so a
      * local criterion alone grows a band of parallel cracks. A point within
      * Shielding factor x r_f of a facet centre (r_f its radius) therefore
      * fails only as an extension of the crack of the nearest such facet,
-     * within r_f / 4 of its plane, and its facet is centred in that plane
+     * within r_f / 4 of its plane (0.6 r_f if the points are the particles:
+     * their rows lie half a spacing off a crack between them), and its
+     * facet is centred in that plane
      * (connected to the crack) at the projection of the point. The candidates
      * of a step are taken in the order of decreasing criterion over critical
      * value, each shielded by the facets accepted before it. Far from cracks
@@ -239,17 +247,6 @@ namespace meshfrac
       could_extend(const dealii::Point<3> &x, double radius) const;
 
       /**
-       * Put @p facet (the same on every rank) into the crack surface unless
-       * shielded(): its triangles, and the strip that joins it to the facet
-       * it extends, or, for the first facet of a crack, to an initial
-       * obstacle (notch, pre-existing crack) within its diameter of its
-       * centre (junction_triangles(); a facet within half its radius of a
-       * planar obstacle's plane is first moved into that plane); deactivate
-       * local point
-       * @p failed_point (if valid) and the points on the facet. Appends the
-       * box of the new triangles to @p regions.
-       */
-      /**
        * Cut the wall along the crack-tip model's @p segments (the same on
        * every rank) at their times: their triangles into the visibility,
        * their boxes to @p regions, a facet each into facets().
@@ -258,8 +255,23 @@ namespace meshfrac
       cut_segments(const std::vector<ThroughCracks::Segment> &segments,
                    std::vector<dealii::BoundingBox<3>>       &regions);
 
+      /**
+       * Put @p facet (the same on every rank) into the crack surface unless
+       * shielded(): its triangles, and the strip that joins it to the facet
+       * it extends, or, for the first facet of a crack, to an initial
+       * obstacle (notch, pre-existing crack) within its diameter of its
+       * centre (junction_triangles(); a facet within half its radius of a
+       * planar obstacle's plane is first moved into that plane); deactivate
+       * local point @p failed_point (if valid) and the points on the facet.
+       * @p at_failed_point: the facet is centred at a failed point (of any
+       * rank); the first facet of a crack through a particle
+       * (CrackableBody::points_are_particles()) is moved off it by r_f / 8
+       * along its normal. Appends the box of the new triangles to
+       * @p regions.
+       */
       void
       insert(CrackFacet                           facet,
+             bool                                 at_failed_point,
              unsigned int                         failed_point,
              bool                                 may_nucleate,
              std::vector<dealii::BoundingBox<3>> &regions);
