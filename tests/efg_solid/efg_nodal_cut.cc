@@ -16,8 +16,8 @@
 //   their conditioning, 1e-13 here), so the stabilisation deviations z_J
 //   are 1e-13 of the jump, the energy 1e-26 and the forces 1e-13 of those
 //   of the same field without the cut (a jump that the fit penalises):
-//   bounds 1e-20 and 1e-10. Without the visibility-aware fit (the uncut
-//   body) neither would be small;
+//   bounds 1e-20 and 1e-10 (observed 3e-24 and 4e-12). Without the
+//   visibility-aware fit (the uncut body) neither would be small;
 // - a different uniaxial stretch on each side (a linear field per side,
 //   discontinuous at the cut): the stored energy is the closed form
 //   M / 2 (eps_1^2 V_1 + eps_2^2 V_2) (the MLS gradient of a linear field is
