@@ -4,7 +4,8 @@
 // NaN, infinite, a word, empty), one mutation per run. Every run must end in
 // one of two ways:
 //   ran       exit status 0, summary.json in the output directory, nothing
-//             on stderr;
+//             on stderr but warnings ("meshfrac: warning: ...", e.g. the
+//             supports of the small test mesh's flat cells);
 //   rejected  a non-zero exit status, exactly one stderr line, starting
 //             "meshfrac: error: ", and no summary.json;
 // anything else is a failure: a signal (a crash), a timeout (a hang; each
@@ -156,7 +157,8 @@ namespace
                                                  std::string()));
     std::vector<std::string> lines;
     for (const std::string &line : result.stderr_lines)
-      if (ranks == 1 || !mpirun_exit_notice(line))
+      if ((ranks == 1 || !mpirun_exit_notice(line)) &&
+          line.rfind("meshfrac: warning: ", 0) != 0)
         lines.push_back(line);
     const bool summary = std::filesystem::exists(
       std::filesystem::path(directory) / "summary.json");
