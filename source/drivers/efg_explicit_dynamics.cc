@@ -177,6 +177,8 @@ namespace meshfrac
                                                         0.5 * geometry.tube_length;
           notch_end            = geometry.has_notch() ? geometry.notch_end() :
                                                         0.5 * geometry.tube_length;
+          inner_radius = geometry.inner_radius();
+          outer_radius = geometry.outer_radius();
           if (!parameters.fracture.enable)
             return;
           const bool with_tips =
@@ -248,7 +250,9 @@ namespace meshfrac
           fragments    = model->n_fragments();
           crack        = Fracture::CrackStatistics::measure(model->facets(),
                                                      notch_start,
-                                                     notch_end);
+                                                     notch_end,
+                                                     inner_radius,
+                                                     outer_radius);
           record_speeds();
           columns.broken_bonds = broken_bonds;
           columns.fragments    = fragments;
@@ -263,30 +267,40 @@ namespace meshfrac
 
         /**
          * At a statistics row: the speeds of the crack fronts (of the
-         * facets' axial reach, upstream and downstream) and of the tips
-         * since the last row; the rows of crack_tips.csv.
+         * facets' axial reach, upstream and downstream;
+         * CrackStatistics::front_speed()) and of the tips since the last
+         * row; the rows of crack_tips.csv. A tip's speed is the arc it grew
+         * since the last row over the time from its last advance before
+         * that row to its last advance now (0 if it did not advance), so
+         * that two advances that fall into one row's interval do not count
+         * double (doc/fracture.md, "Crack speeds").
          */
         void
         record_speeds()
         {
-          const double interval = last_time - last_row_time;
-          if (interval > 0)
-            max_speed =
-              std::max({max_speed,
-                        (crack.upstream - last_crack.upstream) / interval,
-                        (crack.downstream - last_crack.downstream) / interval});
+          max_speed =
+            std::max(max_speed,
+                     Fracture::CrackStatistics::front_speed(last_crack, crack));
           last_crack = crack;
           if (const auto *tips = model->crack_tips())
             {
               const auto &all = tips->cracks().tips();
-              grown_at_last_row.resize(all.size(), 0.);
+              for (unsigned int t = grown_at_last_row.size(); t < all.size();
+                   ++t)
+                {
+                  // A new tip's arc and last advance from its birth.
+                  grown_at_last_row.push_back(0.);
+                  advanced_at_last_row.push_back(all[t].born);
+                }
               for (unsigned int t = 0; t < all.size(); ++t)
                 {
+                  const double took =
+                    all[t].last_advance - advanced_at_last_row[t];
                   const double speed =
-                    interval > 0 ?
-                      (all[t].grown - grown_at_last_row[t]) / interval :
-                      0.;
-                  grown_at_last_row[t] = all[t].grown;
+                    took > 0 ? (all[t].grown - grown_at_last_row[t]) / took :
+                               0.;
+                  grown_at_last_row[t]    = all[t].grown;
+                  advanced_at_last_row[t] = all[t].last_advance;
                   tip_file->add_row(
                     {last_time,
                      double(t),
@@ -297,7 +311,6 @@ namespace meshfrac
                 }
               max_speed = std::max(max_speed, tips->largest_speed());
             }
-          last_row_time = last_time;
         }
 
         /// The damage of the owned particles (broken over initial bonds).
@@ -386,7 +399,8 @@ namespace meshfrac
           if (tip_file)
             archive &*tip_file;
           archive &crack_output &broken_bonds &fragments &crack &last_crack
-            &last_time &last_row_time &grown_at_last_row &max_speed &peaks;
+            &last_time &grown_at_last_row &advanced_at_last_row
+            &max_speed &peaks;
         }
 
         std::int64_t
@@ -406,6 +420,8 @@ namespace meshfrac
         std::ostream                            &out;
         const bool                               root;
         double                                   notch_start = 0, notch_end = 0;
+        /// The wall's radii (for the circumferential extent) [m].
+        double inner_radius = 0, outer_radius = 0;
         std::unique_ptr<Fracture::FractureModel> model;
         Postprocess::CrackOutput                 crack_output;
         std::int64_t                             broken_bonds = 0;
@@ -413,10 +429,12 @@ namespace meshfrac
         Fracture::CrackStatistics                crack, last_crack;
         /// crack_tips.csv (with the crack-tip model).
         std::unique_ptr<Postprocess::CsvWriter> tip_file;
-        /// The time of the last step and of the last statistics row [s].
-        double last_time = 0, last_row_time = 0;
+        /// The time of the last step [s].
+        double last_time = 0;
         /// The arc length of each tip at the last row [m].
         std::vector<double> grown_at_last_row;
+        /// The time of each tip's last advance at the last row [s].
+        std::vector<double> advanced_at_last_row;
         /// The largest speed of a crack front or tip [m/s].
         double max_speed = 0;
         /// The largest values of the criterion's fields at the solution
