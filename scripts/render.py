@@ -17,7 +17,8 @@ OUTPUT_DIR/render/
                   frames of an earlier render are removed first;
   FIELD.gif       the animation of these frames (and FIELD.mp4 with --mp4,
                   through ffmpeg);
-  index.json      the field, its colour range, and the time of every frame.
+  index.json      the field, its colour range, and the time of every frame
+                  (and the number of crack facet cells drawn in it).
 FIELD is one of effective_stress, max_principal_stress, damage,
 equivalent_plastic_strain, temperature; by default damage if any bond has
 broken, else effective_stress. The colour range is the field's range over
@@ -279,7 +280,12 @@ def main():
         name = "%s_%03d.png" % (field, k)
         pv.SaveScreenshot(os.path.join(out, name), view,
                           ImageResolution=args.size)
-        frames.append({"time": t, "file": name})
+        frame = {"time": t, "file": name}
+        if os.path.isfile(crack_file):
+            # The facet polygons ParaView read and drew at this time.
+            crack.UpdatePipeline(t)
+            frame["crack_cells"] = crack.GetDataInformation().GetNumberOfCells()
+        frames.append(frame)
 
     animation = field + ".gif"
     write_gif(out, [f["file"] for f in frames], animation)

@@ -317,16 +317,20 @@ def figures(runs, directory):
                              squeeze=False, sharex=True)
     for column, r in enumerate(runs):
         start = number(r.prm, "Geometry/Notch axial position") - r.notch / 2
+        labels = tip_labels(r)
         for tip, (t, x, angle, speed) in sorted(r.tip_histories().items()):
             t_us = [v * 1e6 for v in t]
-            axes[0][column].plot(t_us, [(v - start) * 1e3 for v in x],
-                                 label="tip %d" % tip)
-            axes[1][column].plot(t_us, speed, lw=0.8)
+            line, = axes[0][column].plot(
+                t_us, [(v - start) * 1e3 for v in x],
+                label="tip %d (%s)" % (tip, labels[tip]))
+            # The rows at which the tip advanced.
+            moved = [(a, v) for a, v in zip(t_us, speed) if v > 0]
+            axes[1][column].plot([a for a, _ in moved], [v for _, v in moved],
+                                 ".", ms=3, color=line.get_color())
         axes[0][column].set_title(r.name)
         axes[0][column].set_ylabel("x - notch start [mm]")
-        axes[1][column].axhline(
-            r.summary.get("max_crack_speed", 0), color="0.6", ls=":")
-        axes[1][column].set_ylabel("tip speed [m/s]")
+        axes[1][column].axhline(r.U_cj, color="0.6", ls=":", lw=0.8)
+        axes[1][column].set_ylabel("tip speed [m/s] (dotted: U_CJ)")
         axes[1][column].set_xlabel("t [us]")
         axes[0][column].legend(fontsize=7)
     fig.tight_layout()

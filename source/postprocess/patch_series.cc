@@ -87,6 +87,12 @@ namespace meshfrac
       for (unsigned int i = 0; i < items.size(); ++i)
         {
           auto &patch = collection.patches[i];
+          // deal.II 9.4's Patch() leaves the reference cell invalid, and the
+          // VTU writer then writes empty offsets and types arrays (a file
+          // that VTK readers cannot read); points have a fixed one.
+          if constexpr (patch_dim > 0)
+            patch.reference_cell =
+              dealii::ReferenceCells::get_hypercube<patch_dim>();
           for (unsigned int v = 0; v < n_vertices; ++v)
             patch.vertices[v] = items[i][v];
           patch.patch_index = i;
@@ -116,10 +122,12 @@ namespace meshfrac
       // which VTK readers (ParaView) report as an error. Rank 0 writes its
       // piece even when empty if no rank holds patches, so that every
       // record has a piece.
-      const unsigned int n_ranks = dealii::Utilities::MPI::n_mpi_processes(comm);
+      const unsigned int n_ranks =
+        dealii::Utilities::MPI::n_mpi_processes(comm);
       const unsigned int rank = dealii::Utilities::MPI::this_mpi_process(comm);
       const std::string  base =
-        name + "_" + dealii::Utilities::int_to_string(times_and_names.size(), 4);
+        name + "_" +
+        dealii::Utilities::int_to_string(times_and_names.size(), 4);
       const auto piece = [&](const unsigned int r) {
         return base + "." +
                dealii::Utilities::int_to_string(

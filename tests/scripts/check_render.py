@@ -8,8 +8,9 @@ installed. Otherwise checks that render.py refuses a missing directory with
 one line and exit status 1, then renders OUTPUT_DIR at WIDTHxHEIGHT and
 checks render/index.json: FRAMES frames, each PNG of exactly WIDTHxHEIGHT
 pixels and not of one colour (the structure is drawn: more than 1% of the
-pixels differ from the white background), and the GIF with FRAMES frames of
-the same size.
+pixels differ from the white background), the GIF with FRAMES frames of
+the same size, and, where the run wrote crack facets, that every frame drew
+as many facet cells as the run wrote at its time.
 """
 import importlib.util
 import json
@@ -48,3 +49,21 @@ animation = Image.open(os.path.join(directory, "render", index["animation"]))
 check(animation.size == size and animation.n_frames == n_frames,
       "%s: %d frames of %dx%d" % (index["animation"], animation.n_frames,
                                   *animation.size))
+
+crack_record = os.path.join(directory, "crack.pvd")
+if os.path.isfile(crack_record):
+    # The facet cells ParaView drew in each frame against those the run
+    # wrote into the record's pieces at that time (a piece VTK cannot read,
+    # as deal.II writes one for a patch without a reference cell, draws none).
+    import re
+    records = [(float(t), f) for t, f in re.findall(
+        r'timestep="([^"]+)"[^>]*file="([^"]+)"', open(crack_record).read())]
+    for frame in index["frames"]:
+        _, record = min(records, key=lambda r: abs(r[0] - frame["time"]))
+        pieces = re.findall(r'Source="([^"]+)"', open(
+            os.path.join(directory, record)).read())
+        written = sum(int(re.search(r'NumberOfCells="(\d+)"', open(
+            os.path.join(directory, p)).read()).group(1)) for p in pieces)
+        check(written > 0 and frame.get("crack_cells") == written,
+              "%s: %s crack facet cells drawn of %d written"
+              % (frame["file"], frame.get("crack_cells"), written))
