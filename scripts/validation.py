@@ -81,12 +81,16 @@ class Run:
         self.h = number(prm, "Geometry/Wall thickness")
         self.r_m = number(prm, "Geometry/Outer diameter") / 2 - self.h / 2
         self.p1 = number(prm, "Loading/Gas/Initial pressure")
-        self.gamma = cj_equilibrium.two_gamma_fit(
-            cj_equilibrium.cj_state(self.p1))[0]
-        U, P, _, _ = cj_equilibrium.two_gamma_cj(
-            self.p1, *cj_equilibrium.two_gamma_fit(
-                cj_equilibrium.cj_state(self.p1)))
+        fit = cj_equilibrium.two_gamma_fit(cj_equilibrium.cj_state(self.p1))
+        self.gamma = fit[0]
+        U, P, _, _ = cj_equilibrium.two_gamma_cj(self.p1, *fit)
         self.U_cj, self.P_cj = float(U), float(P)
+        # The CJ sound speed c2 and the plateau's c3 (two-gamma products).
+        g = self.gamma
+        rho1 = self.p1 * cj_equilibrium.W1 / (
+            cj_equilibrium.RU * cj_equilibrium.T1)
+        self.c2 = U * g / (g + 1) * (1 + self.p1 / rho1 / U ** 2)
+        self.c3 = (g + 1) / 2 * self.c2 - (g - 1) / 2 * U
         self.p_out = number(prm, "Loading/Outside pressure")
         self.static = (self.P_cj - self.p_out) * self.r_m / (self.E * self.h)
         self.omega = math.sqrt(self.E / self.rho) / self.r_m
@@ -97,15 +101,9 @@ class Run:
         ignited at x = 0, t = 0 at a closed end (p1 ahead of the front)."""
         if t <= 0 or x > self.U_cj * t:
             return self.p1
-        g, U = self.gamma, self.U_cj
-        # The CJ sound speed c2 and the plateau's c3 (two-gamma products).
-        rho1 = self.p1 * cj_equilibrium.W1 / (
-            cj_equilibrium.RU * cj_equilibrium.T1)
-        b = self.p1 / rho1
-        c2 = U * g / (g + 1) * (1 + b / U ** 2)
-        c3 = (g + 1) / 2 * c2 - (g - 1) / 2 * U
+        g, c3 = self.gamma, self.c3
         c = c3 + (g - 1) / (g + 1) * (max(x / t, c3) - c3)
-        return self.P_cj * (c / c2) ** (2 * g / (g - 1))
+        return self.P_cj * (c / self.c2) ** (2 * g / (g - 1))
 
     def breathing_reference(self, x, end):
         """(times, hoop strain) of the ring oscillator under the wall
