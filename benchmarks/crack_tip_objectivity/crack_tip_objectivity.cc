@@ -21,21 +21,21 @@ main(int argc, char **argv)
 {
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   const bool root = dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0;
-  std::vector<unsigned int> refinements;
+  std::vector<double> refinements;
   for (int i = 1; i < argc; ++i)
-    refinements.push_back(std::atoi(argv[i]));
+    refinements.push_back(std::atof(argv[i]));
   if (refinements.empty())
     refinements = {1, 2};
 
   const double degree = M_PI / 180;
   struct Row
   {
-    unsigned int r;
+    double       r;
     double       onset_4, onset_6, expected_4, expected_6;
     std::vector<double> kinks;
   };
   std::vector<Row> rows;
-  for (const unsigned int r : refinements)
+  for (const double r : refinements)
     {
       Row row{r, 0, 0, 0, 0, {}};
       const auto small = meshfrac_test::crack_tip_onset(0.004, r);

@@ -378,13 +378,12 @@ namespace meshfrac
           keys.set("peak_quadrature_principal_stress", peaks.quadrature_stress);
           keys.set("peak_smoothed_principal_stress", peaks.smoothed_stress);
           keys.set("peak_equivalent_plastic_strain", peaks.plastic_strain);
-          if (!model->facets().empty())
+          if (const Fracture::CrackFacet *facet = model->first_failure())
             {
-              const auto &facet = model->facets().front();
-              keys.set("first_failure_time", facet.time);
-              keys.set("first_failure_x", facet.centre[0]);
+              keys.set("first_failure_time", facet->time);
+              keys.set("first_failure_x", facet->centre[0]);
               keys.set("first_failure_angle",
-                       std::atan2(facet.centre[2], facet.centre[1]) * 180 /
+                       std::atan2(facet->centre[2], facet->centre[1]) * 180 /
                          M_PI);
             }
         }

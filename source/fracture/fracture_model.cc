@@ -188,7 +188,8 @@ namespace meshfrac
           parameters.propagation ==
             FractureParameters::Propagation::crack_tip_opening_angle)
         {
-          // Segments of half the mean support radius, unless given.
+          // Segments of half the mean support radius over all the
+          // body's points, unless given.
           double sum = 0;
           for (unsigned int q = 0; q < body.n_local_points(); ++q)
             sum += body.support_radius_at(q);
@@ -203,6 +204,7 @@ namespace meshfrac
                          0.5 * mean);
           std::vector<BoundingBox<3>> regions;
           cut_segments(tips->initial_cuts(), regions);
+          n_initial_facets = all_facets.size();
           rebuild(regions, 0, false);
         }
     }

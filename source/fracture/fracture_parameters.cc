@@ -197,8 +197,10 @@ namespace meshfrac
           "Crack segment length",
           "0",
           Double(),
-          "[m] The length by which a tip advances; 0: half the mean "
-          "support radius of the particles at the tip.");
+          "[m] The length by which every tip advances; 0: half the mean "
+          "support radius over all the integration points of the body "
+          "(on a graded mesh the mean of the whole mesh, not of the cells "
+          "at a tip).");
         prm.declare_entry(
           "Notch as crack",
           "true",

@@ -319,13 +319,13 @@ namespace meshfrac_test
    * rows, so that the crack line y = H / 2 runs between two particle rows).
    */
   inline PlateSetup
-  crack_tip_plate(const unsigned int refinement)
+  crack_tip_plate(const double refinement)
   {
     PlateSetup setup;
     setup.height  = 0.0405;
-    setup.cells_x = 40 * refinement;
-    setup.cells_y = 80 * refinement + 1;
-    setup.cells_z = 2 * refinement;
+    setup.cells_x = std::lround(40 * refinement);
+    setup.cells_y = std::lround(80 * refinement) + 1;
+    setup.cells_z = std::lround(2 * refinement);
     return setup;
   }
 
@@ -378,7 +378,7 @@ namespace meshfrac_test
    * 1.25 times that. Collective.
    */
   inline OnsetResult
-  crack_tip_onset(const double a, const unsigned int refinement)
+  crack_tip_onset(const double a, const double refinement)
   {
     PlateSetup   setup = crack_tip_plate(refinement);
     OnsetResult  result;
@@ -438,7 +438,7 @@ namespace meshfrac_test
    * Collective.
    */
   inline std::vector<KinkResult>
-  crack_tip_kink(const unsigned int refinement)
+  crack_tip_kink(const double refinement)
   {
     PlateSetup   setup = crack_tip_plate(refinement);
     const double a = 0.004, beta = 45 * (M_PI / 180);

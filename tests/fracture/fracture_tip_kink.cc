@@ -17,7 +17,11 @@
 // faces. Checks: each tip's first segment turns from the crack by theta_c
 // within 5 degrees (a 10% error in the mixity moves theta_c by 1.6
 // degrees), and the tips then run towards the plane normal to the load
-// (their last segments within 20 degrees of the x axis).
+// (their last segments within 20 degrees of the x axis). Mesh objectivity:
+// the same plate at twice the spacing (h = 1 mm, one cell through the
+// thickness) kinks within 5 degrees of the 0.5 mm plate (the bound
+// between h and h/2; the pair 0.5 / 0.25 mm is in
+// benchmarks/crack_tip_objectivity).
 //
 // Same output on 1 and 2 ranks.
 
@@ -38,9 +42,22 @@ main(int argc, char **argv)
       << expected / degree << " deg\n";
   const std::vector<meshfrac_test::KinkResult> tips =
     meshfrac_test::crack_tip_kink(1);
+  // The same plate at twice the spacing (1 mm): the mesh objectivity.
+  const std::vector<meshfrac_test::KinkResult> coarse =
+    meshfrac_test::crack_tip_kink(0.5);
   for (unsigned int t = 0; t < tips.size(); ++t)
     {
       const meshfrac_test::KinkResult &tip = tips[t];
+      if (t < coarse.size() && coarse[t].segments >= 2 && tip.segments >= 2)
+        {
+          log << "tip " << t << ": first kink at h = 1 mm "
+              << coarse[t].kink / degree << " deg\n";
+          log.check(std::abs(tip.kink - coarse[t].kink) < 5 * degree,
+                    "tip " + std::to_string(t) +
+                      " kinks alike at h and h/2 (within 5 deg)");
+        }
+      else
+        log.check(false, "tip " + std::to_string(t) + " kinks at h = 1 mm");
       if (tip.segments < 2)
         {
           log << "tip " << t << ": did not grow twice\n";

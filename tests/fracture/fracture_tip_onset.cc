@@ -28,6 +28,11 @@
 // - the ratio of the two onset tractions is within 10% of the closed-form
 //   ratio (the toughness cancels): sqrt(6 / 4) sqrt(sec(0.3 pi) /
 //   sec(0.2 pi)) = 1.436;
+// - mesh objectivity: the same plate at twice the spacing (h = 1 mm, one
+//   cell through the thickness) starts within 10% of the 0.5 mm plate's
+//   onset at both crack lengths (the bound between h and h/2; the
+//   pair 0.5 / 0.25 mm, 16 times the cost, is in
+//   benchmarks/crack_tip_objectivity);
 // - the tips run straight (mode I: every segment within 5 degrees of the
 //   crack line) and never faster than the plane-stress Rayleigh speed, at
 //   every advance.
@@ -65,6 +70,13 @@ main(int argc, char **argv)
                 "never faster than the Rayleigh speed");
       onsets.push_back(r.onset);
       expected.push_back(r.expected);
+      // The same plate at twice the spacing (1 mm): the mesh objectivity.
+      const double coarse = meshfrac_test::crack_tip_onset(a, 0.5).onset;
+      log << std::setprecision(2) << "  at h = 1 mm: " << coarse / 1e6
+          << " MPa (" << std::setprecision(1) << 100 * (coarse / r.onset - 1)
+          << "% from h = 0.5 mm)\n";
+      log.check(coarse > 0 && std::abs(coarse / r.onset - 1) < 0.10,
+                "onset changes by less than 10% between h and h/2");
     }
   const double ratio = onsets[0] / onsets[1], closed = expected[0] / expected[1];
   log << std::setprecision(3) << "K_c " << meshfrac_test::crack_tip_toughness() / 1e6

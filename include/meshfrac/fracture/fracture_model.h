@@ -152,6 +152,19 @@ namespace meshfrac
         return all_facets;
       }
 
+      /**
+       * The first facet that failed in the run (the first after the
+       * initial cuts of the crack-tip model: the notch and the
+       * pre-existing cracks), or nullptr if none has.
+       */
+      const CrackFacet *
+      first_failure() const
+      {
+        return all_facets.size() > n_initial_facets ?
+                 &all_facets[n_initial_facets] :
+                 nullptr;
+      }
+
       /// The bonds between the particles.
       const BondNetwork &
       bonds() const
@@ -353,6 +366,8 @@ namespace meshfrac
       /// (a particle's volume is its mass over it) [kg/m^3].
       double                  density = 0;
       std::vector<CrackFacet> all_facets;
+      /// The facets cut at set-up (the initial cuts of the crack tips).
+      unsigned int n_initial_facets = 0;
       /// The facet centres, for shielded().
       dealii::RTree<std::pair<dealii::Point<3>, unsigned int>> facet_tree;
       /// The local points (reference positions), for deactivate_points_on().

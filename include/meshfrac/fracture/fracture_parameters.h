@@ -102,8 +102,8 @@ namespace meshfrac
       bool branching = true;
       /// The half-angle between the two branches [rad].
       double branching_half_angle = 15 * 3.14159265358979323846 / 180;
-      /// The length by which a tip advances [m]; 0: half the mean support
-      /// radius at the tip's start.
+      /// The length by which every tip advances [m]; 0: half the mean
+      /// support radius over all the integration points of the body.
       double crack_segment_length = 0;
       /// Is a notch a through crack from the start (its ligament taken as
       /// broken, its ends the first tips)?
