@@ -378,9 +378,13 @@ namespace meshfrac_test
    * 1.25 times that. Collective.
    */
   inline OnsetResult
-  crack_tip_onset(const double a, const double refinement)
+  crack_tip_onset(const double a,
+                  const double refinement,
+                  const meshfrac::EFG::EFGParameters::Integration integration =
+                    meshfrac::EFG::EFGParameters::Integration::cell_gauss)
   {
     PlateSetup   setup = crack_tip_plate(refinement);
+    setup.integration  = integration;
     OnsetResult  result;
     const double W = setup.width;
     result.expected =
@@ -438,9 +442,12 @@ namespace meshfrac_test
    * Collective.
    */
   inline std::vector<KinkResult>
-  crack_tip_kink(const double refinement)
+  crack_tip_kink(const double refinement,
+                 const meshfrac::EFG::EFGParameters::Integration integration =
+                   meshfrac::EFG::EFGParameters::Integration::cell_gauss)
   {
     PlateSetup   setup = crack_tip_plate(refinement);
+    setup.integration  = integration;
     const double a = 0.004, beta = 45 * (M_PI / 180);
     const double expected = crack_tip_kink_expected();
     // The equivalent mode I stress intensity

@@ -23,6 +23,12 @@
 // between h and h/2; the pair 0.5 / 0.25 mm is in
 // benchmarks/crack_tip_objectivity).
 //
+// All of it with cell Gauss integration and again with nodal integration
+// (EFG/Integration = particles, the fast path of doc/explicit.md) at
+// 0.5 mm; the 1 mm comparison with cell Gauss points (nodal integration
+// needs a spacing of at most half the opening distance,
+// fracture_tip_onset).
+//
 // Same output on 1 and 2 ranks.
 
 #include "fracture_test_tools.h"
@@ -36,42 +42,53 @@ main(int argc, char **argv)
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   meshfrac_test::Log                       log;
   const double                             degree = M_PI / 180;
+  using Integration = meshfrac::EFG::EFGParameters::Integration;
 
   const double expected = meshfrac_test::crack_tip_kink_expected();
   log << std::fixed << std::setprecision(2) << "expected kink "
       << expected / degree << " deg\n";
-  const std::vector<meshfrac_test::KinkResult> tips =
-    meshfrac_test::crack_tip_kink(1);
-  // The same plate at twice the spacing (1 mm): the mesh objectivity.
-  const std::vector<meshfrac_test::KinkResult> coarse =
-    meshfrac_test::crack_tip_kink(0.5);
-  for (unsigned int t = 0; t < tips.size(); ++t)
+  for (const auto &[integration, name] :
+       {std::make_pair(Integration::cell_gauss, "cell Gauss"),
+        std::make_pair(Integration::particles, "nodal")})
     {
-      const meshfrac_test::KinkResult &tip = tips[t];
-      if (t < coarse.size() && coarse[t].segments >= 2 && tip.segments >= 2)
+      log << name << " integration:\n";
+      const std::vector<meshfrac_test::KinkResult> tips =
+        meshfrac_test::crack_tip_kink(1, integration);
+      for (unsigned int t = 0; t < tips.size(); ++t)
         {
-          log << "tip " << t << ": first kink at h = 1 mm "
-              << coarse[t].kink / degree << " deg\n";
-          log.check(std::abs(tip.kink - coarse[t].kink) < 5 * degree,
-                    "tip " + std::to_string(t) +
-                      " kinks alike at h and h/2 (within 5 deg)");
+          const meshfrac_test::KinkResult &tip = tips[t];
+          const std::string                label = "tip " + std::to_string(t);
+          if (tip.segments < 2)
+            {
+              log << label << ": did not grow twice\n";
+              log.check(false, label + " kinks");
+              continue;
+            }
+          log << label << ": " << tip.segments << " segments, first kink "
+              << tip.kink / degree << " deg, last segment "
+              << tip.last_to_x / degree << " deg from the x axis\n";
+          log.check(std::abs(tip.kink - expected) < 5 * degree,
+                    label + " kinks by the maximum tangential stress angle");
+          log.check(tip.last_to_x < 20 * degree,
+                    label + " runs normal to the load");
         }
-      else
-        log.check(false, "tip " + std::to_string(t) + " kinks at h = 1 mm");
-      if (tip.segments < 2)
+      if (integration != Integration::cell_gauss)
+        continue;
+      // The same plate at twice the spacing (1 mm): the mesh objectivity.
+      const std::vector<meshfrac_test::KinkResult> coarse =
+        meshfrac_test::crack_tip_kink(0.5);
+      for (unsigned int t = 0; t < tips.size(); ++t)
         {
-          log << "tip " << t << ": did not grow twice\n";
-          log.check(false, "tip " + std::to_string(t) + " kinks");
-          continue;
+          const std::string label = "tip " + std::to_string(t);
+          const bool        both  = t < coarse.size() &&
+                            coarse[t].segments >= 2 && tips[t].segments >= 2;
+          if (both)
+            log << label << ": first kink at h = 1 mm "
+                << coarse[t].kink / degree << " deg\n";
+          log.check(both &&
+                      std::abs(tips[t].kink - coarse[t].kink) < 5 * degree,
+                    label + " kinks alike at h and h/2 (within 5 deg)");
         }
-      log << "tip " << t << ": " << tip.segments << " segments, first kink "
-          << tip.kink / degree << " deg, last segment "
-          << tip.last_to_x / degree << " deg from the x axis\n";
-      log.check(std::abs(tip.kink - expected) < 5 * degree,
-                "tip " + std::to_string(t) +
-                  " kinks by the maximum tangential stress angle");
-      log.check(tip.last_to_x < 20 * degree,
-                "tip " + std::to_string(t) + " runs normal to the load");
     }
   return log.status();
 }

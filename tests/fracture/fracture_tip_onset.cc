@@ -37,6 +37,13 @@
 //   crack line) and never faster than the plane-stress Rayleigh speed, at
 //   every advance.
 //
+// All of it with cell Gauss integration and again with nodal integration
+// (EFG/Integration = particles, the fast path of doc/explicit.md) at
+// 0.5 mm; the 1 mm comparison only with cell Gauss points: nodal
+// integration at 1 mm, one particle spacing per Opening distance, starts
+// 24-34% early (measured), so the nodal path needs a spacing of at most
+// half the opening distance at a tip (doc/fracture.md).
+//
 // Same output on 1 and 2 ranks: the tips' decisions come from collective
 // reads.
 
@@ -51,38 +58,52 @@ main(int argc, char **argv)
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   meshfrac_test::Log                       log;
 
-  std::vector<double> onsets, expected;
-  for (const double a : {0.004, 0.006})
+  using Integration = meshfrac::EFG::EFGParameters::Integration;
+  for (const auto &[integration, name] :
+       {std::make_pair(Integration::cell_gauss, "cell Gauss"),
+        std::make_pair(Integration::particles, "nodal")})
     {
-      const meshfrac_test::OnsetResult r = meshfrac_test::crack_tip_onset(a, 1);
-      log << std::fixed << std::setprecision(2) << "a = " << a * 1e3
-          << " mm: expected onset " << r.expected / 1e6 << " MPa, measured "
-          << r.onset / 1e6 << " MPa (" << std::setprecision(1)
-          << 100 * (r.onset / r.expected - 1) << "%), " << r.segments
-          << " segments, largest tilt " << r.tilt * 180 / M_PI
-          << " deg, largest speed " << std::setprecision(0) << r.largest_speed
-          << " m/s of " << r.maximum_speed << '\n';
-      log.check(r.onset > 0 && std::abs(r.onset / r.expected - 1) < 0.15,
-                "onset within 15% of K = K_c at a = " +
-                  std::to_string(int(a * 1e3)) + " mm");
-      log.check(r.tilt < 5 * M_PI / 180, "mode I crack runs straight");
-      log.check(r.largest_speed <= r.maximum_speed * (1 + 1e-12),
-                "never faster than the Rayleigh speed");
-      onsets.push_back(r.onset);
-      expected.push_back(r.expected);
-      // The same plate at twice the spacing (1 mm): the mesh objectivity.
-      const double coarse = meshfrac_test::crack_tip_onset(a, 0.5).onset;
-      log << std::setprecision(2) << "  at h = 1 mm: " << coarse / 1e6
-          << " MPa (" << std::setprecision(1) << 100 * (coarse / r.onset - 1)
-          << "% from h = 0.5 mm)\n";
-      log.check(coarse > 0 && std::abs(coarse / r.onset - 1) < 0.10,
-                "onset changes by less than 10% between h and h/2");
+      log << name << " integration:\n";
+      std::vector<double> onsets, expected;
+      for (const double a : {0.004, 0.006})
+        {
+          const meshfrac_test::OnsetResult r =
+            meshfrac_test::crack_tip_onset(a, 1, integration);
+          log << std::fixed << std::setprecision(2) << "a = " << a * 1e3
+              << " mm: expected onset " << r.expected / 1e6
+              << " MPa, measured " << r.onset / 1e6 << " MPa ("
+              << std::setprecision(1) << 100 * (r.onset / r.expected - 1)
+              << "%), " << r.segments << " segments, largest tilt "
+              << r.tilt * 180 / M_PI << " deg, largest speed "
+              << std::setprecision(0) << r.largest_speed << " m/s of "
+              << r.maximum_speed << '\n';
+          log.check(r.onset > 0 && std::abs(r.onset / r.expected - 1) < 0.15,
+                    "onset within 15% of K = K_c at a = " +
+                      std::to_string(int(a * 1e3)) + " mm");
+          log.check(r.tilt < 5 * M_PI / 180, "mode I crack runs straight");
+          log.check(r.largest_speed <= r.maximum_speed * (1 + 1e-12),
+                    "never faster than the Rayleigh speed");
+          onsets.push_back(r.onset);
+          expected.push_back(r.expected);
+          if (integration != Integration::cell_gauss)
+            continue;
+          // The same plate at twice the spacing (1 mm): the mesh
+          // objectivity.
+          const double coarse = meshfrac_test::crack_tip_onset(a, 0.5).onset;
+          log << std::setprecision(2) << "  at h = 1 mm: " << coarse / 1e6
+              << " MPa (" << std::setprecision(1)
+              << 100 * (coarse / r.onset - 1) << "% from h = 0.5 mm)\n";
+          log.check(coarse > 0 && std::abs(coarse / r.onset - 1) < 0.10,
+                    "onset changes by less than 10% between h and h/2");
+        }
+      const double ratio  = onsets[0] / onsets[1],
+                   closed = expected[0] / expected[1];
+      log << std::setprecision(3) << "K_c "
+          << meshfrac_test::crack_tip_toughness() / 1e6
+          << " MPa sqrt(m); onset ratio " << ratio << ", closed form "
+          << closed << '\n';
+      log.check(std::abs(ratio / closed - 1) < 0.10,
+                "onset loads follow sqrt(a sec(pi a / W)) within 10%");
     }
-  const double ratio = onsets[0] / onsets[1], closed = expected[0] / expected[1];
-  log << std::setprecision(3) << "K_c " << meshfrac_test::crack_tip_toughness() / 1e6
-      << " MPa sqrt(m); onset ratio " << ratio << ", closed form " << closed
-      << '\n';
-  log.check(std::abs(ratio / closed - 1) < 0.10,
-            "onset loads follow sqrt(a sec(pi a / W)) within 10%");
   return log.status();
 }
