@@ -225,17 +225,16 @@ namespace meshfrac
           last_time = info.time;
           if (!model)
             return;
-          const bool first = model->facets().empty();
-          if (model->evaluate(info.step, info.time) > 0 && first && root)
-            {
-              const auto &facet = model->facets().front();
-              out << "meshfrac: fracture: first failure at t = " << info.time
-                  << " s, step " << info.step << ", x = " << facet.centre[0]
-                  << " m, angle "
-                  << std::atan2(facet.centre[2], facet.centre[1]) * 180 / M_PI
-                  << " deg, radius "
-                  << std::hypot(facet.centre[1], facet.centre[2]) << " m\n";
-            }
+          const bool none_yet = model->first_failure() == nullptr;
+          model->evaluate(info.step, info.time);
+          const Fracture::CrackFacet *facet = model->first_failure();
+          if (none_yet && facet && root)
+            out << "meshfrac: fracture: first failure at t = " << info.time
+                << " s, step " << info.step << ", x = " << facet->centre[0]
+                << " m, angle "
+                << std::atan2(facet->centre[2], facet->centre[1]) * 180 / M_PI
+                << " deg, radius "
+                << std::hypot(facet->centre[1], facet->centre[2]) << " m\n";
         }
 
         /// The fracture columns of a statistics row. Collective.
@@ -271,9 +270,10 @@ namespace meshfrac
          * CrackStatistics::front_speed()) and of the tips since the last
          * row; the rows of crack_tips.csv. A tip's speed is the arc it grew
          * since the last row over the time from its last advance before
-         * that row to its last advance now (0 if it did not advance), so
-         * that two advances that fall into one row's interval do not count
-         * double (doc/fracture.md, "Crack speeds").
+         * that row to its last advance now (0 if it did not advance, and
+         * in the row of its first advance), so that two advances that fall
+         * into one row's interval do not count double (doc/fracture.md,
+         * "Crack speeds").
          */
         void
         record_speeds()
@@ -294,11 +294,14 @@ namespace meshfrac
                 }
               for (unsigned int t = 0; t < all.size(); ++t)
                 {
+                  // In the row of a tip's first advance there is no earlier
+                  // advance to time it from (its birth is not one): 0.
                   const double took =
                     all[t].last_advance - advanced_at_last_row[t];
                   const double speed =
-                    took > 0 ? (all[t].grown - grown_at_last_row[t]) / took :
-                               0.;
+                    took > 0 && grown_at_last_row[t] > 0 ?
+                      (all[t].grown - grown_at_last_row[t]) / took :
+                      0.;
                   grown_at_last_row[t]    = all[t].grown;
                   advanced_at_last_row[t] = all[t].last_advance;
                   tip_file->add_row(

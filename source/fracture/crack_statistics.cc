@@ -57,6 +57,18 @@ namespace meshfrac
       for (std::size_t k = 0; k < n; ++k)
         q[k] = {{corners[k][1], corners[k][2]}};
 
+      // A projection without area (a facet in a plane through the axis's
+      // direction) is a segment, which the ray test below cannot see: its
+      // angles come from its edges' pieces in the wall.
+      double area2 = 0, perimeter = 0;
+      for (std::size_t k = 0; k < n; ++k)
+        {
+          const Point2 &a = q[k], &b = q[(k + 1) % n];
+          area2 += a[0] * b[1] - a[1] * b[0];
+          perimeter += std::hypot(b[0] - a[0], b[1] - a[1]);
+        }
+      const bool flat = std::abs(area2) <= 1e-9 * perimeter * perimeter;
+
       std::vector<std::pair<double, double>> intervals;
       // The angles at which the answer can change, in [0, 2 pi).
       std::vector<double> critical;
@@ -88,9 +100,10 @@ namespace meshfrac
                     }
                 }
             }
+          if (!flat)
+            continue;
           // The edge's pieces in the wall (along a segment that misses the
-          // origin the angle is monotone): they alone carry the angles of
-          // a projection without area, a segment.
+          // origin the angle is monotone).
           std::sort(crossings.begin(), crossings.end());
           for (std::size_t j = 0; j + 1 < crossings.size(); ++j)
             {

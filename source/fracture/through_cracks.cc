@@ -2,7 +2,6 @@
 #include <cmath>
 #include <deal.II/base/exceptions.h>
 #include <limits>
-#include <meshfrac/fracture/crack_statistics.h>
 #include <meshfrac/fracture/through_cracks.h>
 
 namespace meshfrac
@@ -10,18 +9,6 @@ namespace meshfrac
   namespace Fracture
   {
     using namespace dealii;
-
-    namespace
-    {
-      /// @p angle reduced to (-pi, pi].
-      double
-      wrapped(const double angle)
-      {
-        return std::remainder(angle, 2 * M_PI);
-      }
-    } // namespace
-
-
 
     ThroughCracks::ThroughCracks(const MidSurface &surface,
                                  const double      segment_length,
@@ -275,24 +262,6 @@ namespace meshfrac
           best                 = std::min(best, p.distance(s.a + t * e));
         }
       return best;
-    }
-
-
-
-    double
-    ThroughCracks::circumferential_extent() const
-    {
-      if (mid_surface.shape() != MidSurface::Shape::cylinder)
-        return 0;
-      // The angular interval of every segment (the short way round).
-      std::vector<std::pair<double, double>> intervals;
-      for (const Segment &s : all_segments)
-        {
-          const double from = mid_surface.angle(s.a);
-          const double span = wrapped(mid_surface.angle(s.b) - from);
-          intervals.emplace_back(std::min(from, from + span), std::abs(span));
-        }
-      return angular_coverage(intervals);
     }
 
 

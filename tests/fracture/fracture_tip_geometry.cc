@@ -17,9 +17,9 @@
 //    profile turns by the kink angle of its K_II / K_I.
 // 4. Through cracks on the tube's mid-surface: a seed of two tips, growth
 //    along a helix (the arc length and the angle it sweeps), the faces read
-//    behind a tip, a tip that meets another crack ends on it, branching, and
-//    the circumferential extent of the segments (the union of their angular
-//    intervals).
+//    behind a tip, a tip that meets another crack ends on it, and
+//    branching. (The circumferential extent of a crack is measured on its
+//    facets: crack_statistics.)
 
 #include "tests.h"
 
@@ -162,21 +162,5 @@ main()
     degree;
   log.check(std::abs(spread - 30) < 1e-6, "the branches are 30 deg apart");
 
-  // Circumferential extent: segments over 90 degrees, twice, and over
-  // 350 to 10 degrees.
-  ThroughCracks ring(MidSurface::cylinder(r_i, r_o), segment, 0.25 * segment);
-  const auto    at = [&](const double phi) {
-    return Point<3>(0, R * std::cos(phi * degree), R * std::sin(phi * degree));
-  };
-  std::vector<Point<3>> arc;
-  for (double phi = 0; phi <= 90; phi += 2)
-    arc.push_back(at(phi));
-  ring.add_crack(arc, false, 0);
-  ring.add_crack(arc, false, 0);
-  ring.add_crack({at(350), at(360), at(370)}, false, 0);
-  log << "circumferential extent " << std::setprecision(6)
-      << ring.circumferential_extent() << '\n';
-  log.check(std::abs(ring.circumferential_extent() - 100. / 360) < 1e-9,
-            "the union of the angular intervals: 100 of 360 degrees");
   return log.status();
 }

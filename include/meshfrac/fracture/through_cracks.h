@@ -173,11 +173,6 @@ namespace meshfrac
       double
       distance_to_cracks(const dealii::Point<3> &x) const;
 
-      /// The fraction (0 to 1) of the angles about the x axis covered by the
-      /// segments (the union of their angular intervals; 0 on a plane).
-      double
-      circumferential_extent() const;
-
       /// Write or read the state (a checkpoint).
       void
       serialize(Archive &archive);
