@@ -1,0 +1,146 @@
+// The crack-tip history a run writes (issue 17; doc/fracture.md "Crack
+// tips", "Crack speeds"): the 60 mm notched tube of explicit_tube_run (the
+// 1 inch notch at mid-length) with 1 mm cells along the notch and 15 mm
+// beyond its ends, nodal integration, elastic, a pressure of 15 MPa applied
+// suddenly (a hoop stress of about 340 MPa, twice that in the first
+// breathing swing; the notch's tips see K far above K_c = 57.9 MPa sqrt(m)),
+// the fracture defaults (the notch a through crack, its ends the tips), run
+// to 10 us through the executable's path. Checks on crack_tips.csv and
+// summary.json:
+//
+// - every speed in crack_tips.csv, and max_crack_speed, is at most the
+//   plane-stress Rayleigh speed c_R = 2839 m/s (the speed limit), and, with
+//   the load far above the criterion, the fastest is within 10% of it (the
+//   tips run at the limit; a speed is one segment over a whole number of
+//   steps, so it sits just below c_R);
+// - each tip moves only away from the notch (x never turns back);
+// - mode I (the load is symmetric about the notch line): every tip angle
+//   within 1 deg of the notch line;
+// - the first failure (first_failure_*: the first segment after the notch's
+//   own cut) lies at a notch end, within one segment, after t = 0;
+// - the tips' final reach beyond the notch's ends matches crack_upstream
+//   and crack_downstream (the facets' reach: the last segment's centre,
+//   half a segment behind its tip) within one segment.
+//
+// Same output on 1 and 2 ranks (the tips' decisions are collective).
+
+#include "explicit_test_tools.h"
+#include "tests.h"
+
+#include <cmath>
+#include <map>
+
+int
+main(int argc, char **argv)
+{
+  dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+  meshfrac_test::Log                       log;
+  meshfrac_test::run_meshfrac(R"(set Output directory = result
+subsection Geometry
+  set Tube length = 0.06
+  set Notch axial position = 0.03
+  subsection Mesh
+    set Cell size = 1e-3
+    set Far-field cell size = 4e-3
+    set Grading ratio = 1.25
+    set Refined zone length = 0.015
+  end
+end
+subsection Solver
+  set End time = 10e-6
+end
+subsection Material
+  set Model = elastic
+end
+subsection Loading
+  set Model = constant pressure
+  set Pressure = 15e6
+  set Ramp time = 0
+end
+subsection Boundary conditions
+  set Axial constraint = fixed ends
+end
+subsection EFG
+  set Integration   = particles
+  set Support shape = ellipsoid
+end
+subsection Fracture
+  set Enable = true
+end
+subsection Explicit dynamics
+  set Output interval     = 5e-6
+  set Statistics interval = 0.5e-6
+end
+)");
+
+  const double c_R = 2839, notch_start = 0.03 - 0.0127,
+               notch_end = 0.03 + 0.0127;
+  const auto   tips    = meshfrac_test::read_csv("result/crack_tips.csv");
+  const auto  &time = tips.at(0), &id = tips.at(1), &x = tips.at(2),
+             &angle = tips.at(3), &speed = tips.at(4);
+  double       fastest = 0, largest_angle = 0;
+  bool         outwards = true;
+  std::map<int, double> last_x;
+  for (unsigned int r = 0; r < time.size(); ++r)
+    {
+      fastest       = std::max(fastest, speed[r]);
+      largest_angle = std::max(largest_angle, std::abs(angle[r]));
+      const int tip = int(id[r]);
+      if (last_x.count(tip))
+        {
+          const bool down = x[r] > 0.03;
+          outwards = outwards && (down ? x[r] >= last_x[tip] : x[r] <= last_x[tip]);
+        }
+      last_x[tip] = x[r];
+    }
+  const double max_speed = meshfrac_test::summary_entry("max_crack_speed");
+  log << std::fixed << std::setprecision(0) << "fastest tip speed "
+      << fastest << " m/s, max_crack_speed " << max_speed << " m/s (c_R "
+      << c_R << ")\n";
+  log.check(fastest <= c_R && max_speed <= c_R,
+            "no speed above the Rayleigh speed");
+  log.check(fastest >= 0.9 * c_R, "far above the criterion the tips run at "
+                                  "the limit");
+  log.check(outwards, "the tips move only away from the notch");
+  log << std::setprecision(3) << "largest tip angle " << largest_angle
+      << " deg\n";
+  log.check(largest_angle < 1, "mode I: the tips stay on the notch line");
+
+  // One segment: the largest step of a tip between two rows.
+  double segment = 0;
+  {
+    std::map<int, double> previous;
+    for (unsigned int r = 0; r < time.size(); ++r)
+      {
+        const int tip = int(id[r]);
+        if (previous.count(tip))
+          segment = std::max(segment, std::abs(x[r] - previous[tip]));
+        previous[tip] = x[r];
+      }
+  }
+  const double first_time = meshfrac_test::summary_entry("first_failure_time"),
+               first_x    = meshfrac_test::summary_entry("first_failure_x");
+  log << std::setprecision(2) << "first failure at " << first_time * 1e6
+      << " us, x = " << first_x * 1e3 << " mm\n";
+  log.check(first_time > 0 &&
+              std::min(std::abs(first_x - notch_start),
+                       std::abs(first_x - notch_end)) <= segment,
+            "the first failure is a segment at a notch end");
+
+  const double up   = meshfrac_test::summary_entry("crack_upstream"),
+               down = meshfrac_test::summary_entry("crack_downstream");
+  double tip_up = 0, tip_down = 0;
+  for (const auto &[tip, position] : last_x)
+    if (position > 0.03)
+      tip_down = std::max(tip_down, position - notch_end);
+    else
+      tip_up = std::max(tip_up, notch_start - position);
+  log << "tips beyond the notch's ends: upstream " << tip_up * 1e3
+      << " mm, downstream " << tip_down * 1e3
+      << " mm; crack_upstream " << up * 1e3 << " mm, crack_downstream "
+      << down * 1e3 << " mm\n";
+  log.check(tip_up > 0 && tip_down > 0 && std::abs(tip_up - up) <= segment &&
+              std::abs(tip_down - down) <= segment,
+            "the tips' reach is the crack's reach");
+  return log.status();
+}
