@@ -1,7 +1,8 @@
 // Mesh objectivity of the crack-tip model (issue 17; doc/fracture.md, "Crack
 // tips"): the onset and kink runs of tests/fracture/fracture_tip_onset and
 // fracture_tip_kink on the plate of spacing h = 0.5 mm and on finer ones
-// (h / r for each refinement r given on the command line; default 1 2).
+// (h / r for each refinement r given on the command line; default 1 2; a
+// fraction is a coarser plate: 0.5 is the 1 mm plate of the tests).
 // Prints, per refinement, the onset traction of the centre crack for
 // a = 4 and 6 mm against K = K_c, their ratio against the closed form, and
 // the first kink of each tip of the inclined crack against the maximum
