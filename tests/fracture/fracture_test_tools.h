@@ -358,6 +358,20 @@ namespace meshfrac_test
 
 
 
+  /**
+   * The remote traction at which a centre crack of half-length @p a in a
+   * strip of width @p W reaches K = K_c (crack_tip_toughness()):
+   * K = sigma sqrt(pi a) sqrt(sec(pi a / W)) (Feddersen) [Pa].
+   */
+  inline double
+  centre_crack_onset_traction(const double a, const double W)
+  {
+    return crack_tip_toughness() /
+           (std::sqrt(M_PI * a) * std::sqrt(1 / std::cos(M_PI * a / W)));
+  }
+
+
+
   /// What crack_tip_onset() measures.
   struct OnsetResult
   {
@@ -387,9 +401,7 @@ namespace meshfrac_test
     setup.integration  = integration;
     OnsetResult  result;
     const double W = setup.width;
-    result.expected =
-      crack_tip_toughness() /
-      (std::sqrt(M_PI * a) * std::sqrt(1 / std::cos(M_PI * a / W)));
+    result.expected = centre_crack_onset_traction(a, W);
     setup.traction  = 1e9;
     setup.ramp_time = 30e-6 * setup.traction / result.expected;
     setup.end_time  = 1.25 * 30e-6;

@@ -57,8 +57,7 @@ namespace
     const double              a     = 0.004;
     meshfrac_test::PlateSetup setup = meshfrac_test::crack_tip_plate(1);
     const double              onset_traction =
-      meshfrac_test::crack_tip_toughness() /
-      (std::sqrt(M_PI * a) * std::sqrt(1 / std::cos(M_PI * a / setup.width)));
+      meshfrac_test::centre_crack_onset_traction(a, setup.width);
     setup.traction  = 1e9;
     setup.ramp_time = onset_time * setup.traction / onset_traction;
     setup.end_time  = end_time;

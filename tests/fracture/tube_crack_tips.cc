@@ -9,7 +9,7 @@
 // summary.json:
 //
 // - every speed in crack_tips.csv, and max_crack_speed, is at most the
-//   plane-stress Rayleigh speed c_R = 2839 m/s (the speed limit), and, with
+//   plane-stress Rayleigh speed c_R (2839 m/s, the speed limit), and, with
 //   the load far above the criterion, the fastest is within 10% of it (the
 //   tips run at the limit; a speed is one segment over a whole number of
 //   steps, so it sits just below c_R);
@@ -29,6 +29,8 @@
 
 #include <cmath>
 #include <map>
+#include <meshfrac/fracture/crack_tip_criterion.h>
+#include <meshfrac/material/material_parameters.h>
 
 int
 main(int argc, char **argv)
@@ -73,13 +75,20 @@ subsection Explicit dynamics
 end
 )");
 
-  const double c_R = 2839, notch_start = 0.03 - 0.0127,
-               notch_end = 0.03 + 0.0127;
+  const meshfrac::Material::MaterialParameters material;
+  const double c_R = meshfrac::Fracture::plane_stress_rayleigh_speed(
+                 material.youngs_modulus,
+                 material.poissons_ratio,
+                 material.density),
+               notch_start = 0.03 - 0.0127, notch_end = 0.03 + 0.0127;
   const auto   tips    = meshfrac_test::read_csv("result/crack_tips.csv");
   const auto  &time = tips.at(0), &id = tips.at(1), &x = tips.at(2),
              &angle = tips.at(3), &speed = tips.at(4);
-  double       fastest = 0, largest_angle = 0;
-  bool         outwards = true;
+  // Over the rows: the fastest tip, the largest angle, whether every tip
+  // moved only outwards, one segment (the largest step of a tip between two
+  // rows), and each tip's last position.
+  double                fastest = 0, largest_angle = 0, segment = 0;
+  bool                  outwards = true;
   std::map<int, double> last_x;
   for (unsigned int r = 0; r < time.size(); ++r)
     {
@@ -88,8 +97,9 @@ end
       const int tip = int(id[r]);
       if (last_x.count(tip))
         {
-          const bool down = x[r] > 0.03;
-          outwards = outwards && (down ? x[r] >= last_x[tip] : x[r] <= last_x[tip]);
+          const double step = x[r] - last_x[tip];
+          outwards = outwards && (x[r] > 0.03 ? step >= 0 : step <= 0);
+          segment  = std::max(segment, std::abs(step));
         }
       last_x[tip] = x[r];
     }
@@ -106,18 +116,6 @@ end
       << " deg\n";
   log.check(largest_angle < 1, "mode I: the tips stay on the notch line");
 
-  // One segment: the largest step of a tip between two rows.
-  double segment = 0;
-  {
-    std::map<int, double> previous;
-    for (unsigned int r = 0; r < time.size(); ++r)
-      {
-        const int tip = int(id[r]);
-        if (previous.count(tip))
-          segment = std::max(segment, std::abs(x[r] - previous[tip]));
-        previous[tip] = x[r];
-      }
-  }
   const double first_time = meshfrac_test::summary_entry("first_failure_time"),
                first_x    = meshfrac_test::summary_entry("first_failure_x");
   log << std::setprecision(2) << "first failure at " << first_time * 1e6
