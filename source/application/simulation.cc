@@ -96,6 +96,12 @@ namespace meshfrac
                     material.model_names().name(material.model) +
                     " is not available with it (set Material/Model = "
                     "elastic)");
+    require_input(parameters.explicit_dynamics.mass_scaling_time_step == 0 ||
+                    (solver.method == Method::mindlin_shell &&
+                     solver.analysis == Analysis::explicit_dynamics),
+                  "Explicit dynamics/Mass scaling time step is for explicit "
+                  "Mindlin shell runs (Solver/Method = Mindlin shell); set it "
+                  "to 0");
     const auto &output = parameters.output;
     require_input((output.checkpoint_interval == 0 &&
                    output.checkpoint_wall_time == 0) ||

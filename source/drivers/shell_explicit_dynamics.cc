@@ -35,6 +35,7 @@ namespace meshfrac
       const auto    &geometry = parameters.geometry;
       const auto    &material = parameters.material;
       const double   end_time = parameters.solver.end_time;
+      const auto    &dynamics = parameters.explicit_dynamics;
       parallel::shared::Triangulation<2, 3> triangulation(comm);
       create_tube_mid_surface(geometry,
                               directory + "/mid_surface.msh",
@@ -55,7 +56,9 @@ namespace meshfrac
                                                          const double    t) {
                                    return pressure->pressure(x[0], t) *
                                           load_factor;
-                                 });
+                                 },
+                                 dynamics.mass_scaling_time_step /
+                                   dynamics.courant_factor);
       if (parameters.boundary_conditions.fixed_ends())
         {
           // u_x = 0 through the thickness, as the EFG's condition on the end
@@ -90,6 +93,10 @@ namespace meshfrac
               << system.stable_time_step()
               << " s (shortest edge / in-plane wave speed " << in_plane_step
               << " s)";
+          if (system.n_mass_scaled_cells() > 0)
+            out << ", mass scaling: " << system.n_mass_scaled_cells()
+                << " elements, added mass " << system.added_mass_fraction()
+                << " of the tube's";
           if (parameters.fracture.enable)
             out << ", erosion at max principal stress " << critical_stress
                 << " Pa";
@@ -140,7 +147,7 @@ namespace meshfrac
       };
       const ExplicitLoopResult result =
         run_explicit_loop(system,
-                          {end_time, parameters.explicit_dynamics, {}},
+                          {end_time, dynamics, {}},
                           directory,
                           hooks,
                           out);
@@ -158,6 +165,14 @@ namespace meshfrac
       summary.fragments           = 1;
       summary.solver_keys.set("eroded_elements",
                               static_cast<std::int64_t>(eroded));
+      if (dynamics.mass_scaling_time_step > 0)
+        {
+          summary.solver_keys.set("added_mass_fraction",
+                                  system.added_mass_fraction());
+          summary.solver_keys.set("mass_scaled_elements",
+                                  static_cast<std::int64_t>(
+                                    system.n_mass_scaled_cells()));
+        }
       if (root)
         out << "meshfrac: " << steps << " steps in " << std::setprecision(4)
             << wall << " s: " << double(n_vertices) * steps / wall

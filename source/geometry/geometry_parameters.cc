@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <cmath>
+#include <meshfrac/core/choice.h>
 #include <meshfrac/core/input_error.h>
 #include <meshfrac/core/parameter_file.h>
 #include <meshfrac/geometry/geometry_parameters.h>
@@ -11,6 +12,10 @@ namespace meshfrac
   {
     namespace
     {
+      const ChoiceNames<GeometryParameters::ShellNotchStrip> strip_names{
+        {"slot", GeometryParameters::ShellNotchStrip::slot},
+        {"one cell", GeometryParameters::ShellNotchStrip::one_cell}};
+
       std::string
       show(const std::string &entry, const double value)
       {
@@ -132,6 +137,21 @@ namespace meshfrac
             "2e-3",
             Double(0),
             "Reach [m] of Notch refinement levels beyond the slot.");
+          prm.declare_entry(
+            "Shell notch strip",
+            strip_names.name(ShellNotchStrip::slot),
+            strip_names.pattern(),
+            "Solver/Method = Mindlin shell: the notch on the mid-surface "
+            "mesh. slot: a strip of elements as wide as the slot (Notch "
+            "width), with the ligament's thickness (Wall thickness - Notch "
+            "depth); the slot sector runs the whole tube, so its width sets "
+            "the time step (0.3 mm: 28 ns in the experiment's tube). one "
+            "cell: one element of Cell size across (where wider than the "
+            "slot), with the thickness that keeps the hoop compliance of "
+            "the slot and the wall beside it over that width, w_s / t_s = "
+            "w / t_l + (w_s - w) / t; the step is then the wall's. The "
+            "strip's stress is then the mean over the cell, below the "
+            "ligament's by t_s / t_l.");
         }
         prm.leave_subsection();
       }
@@ -164,6 +184,7 @@ namespace meshfrac
             prm.get_integer("Notch refinement levels");
           notch_refinement_margin =
             prm.get_double("Notch refinement margin");
+          shell_notch_strip = strip_names.parse(prm.get("Shell notch strip"));
         }
         prm.leave_subsection();
       }

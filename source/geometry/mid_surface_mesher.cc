@@ -15,7 +15,7 @@ namespace meshfrac
       geometry.validate();
       GmshSession session("tube_mid_surface");
 
-      const CrossSectionLayout layout   = cross_section_layout(geometry);
+      const CrossSectionLayout layout   = mid_surface_layout(geometry);
       const auto               segments = axial_segments(geometry);
       const double             mid_radius =
         0.5 * (geometry.inner_radius() + geometry.outer_radius());

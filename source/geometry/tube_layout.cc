@@ -26,6 +26,25 @@ namespace meshfrac
 
 
 
+    namespace
+    {
+      /// The cells of Cell size along each half of the circumference
+      /// beside the slot sector of @p layout.
+      void
+      set_half_cells(const GeometryParameters &g, CrossSectionLayout &layout)
+      {
+        const double mean_radius =
+          0.5 * (g.inner_radius() + g.outer_radius());
+        const double half_arc =
+          mean_radius *
+          (M_PI - std::asin(0.5 * layout.slot_sector_width / mean_radius));
+        layout.half_cells =
+          std::max(2, static_cast<int>(std::ceil(half_arc / g.cell_size)));
+      }
+    } // namespace
+
+
+
     CrossSectionLayout
     cross_section_layout(const GeometryParameters &g)
     {
@@ -54,12 +73,23 @@ namespace meshfrac
             std::min(g.cell_size, 0.5 * g.outer_radius());
           layout.notch_band = -1;
         }
-      const double mean_radius = 0.5 * (g.inner_radius() + g.outer_radius());
-      const double half_arc =
-        mean_radius *
-        (M_PI - std::asin(0.5 * layout.slot_sector_width / mean_radius));
-      layout.half_cells =
-        std::max(2, static_cast<int>(std::ceil(half_arc / g.cell_size)));
+      set_half_cells(g, layout);
+      return layout;
+    }
+
+
+
+    CrossSectionLayout
+    mid_surface_layout(const GeometryParameters &g)
+    {
+      CrossSectionLayout layout = cross_section_layout(g);
+      if (g.has_notch() &&
+          g.shell_notch_strip == GeometryParameters::ShellNotchStrip::one_cell)
+        {
+          layout.slot_sector_width = g.shell_strip_width();
+          layout.slot_sector_cells = 1;
+          set_half_cells(g, layout);
+        }
       return layout;
     }
 

@@ -62,7 +62,8 @@ namespace meshfrac
       const Shell::ShellSection                 &section,
       const Material::MaterialParameters        &material_parameters,
       const Shell::ShellModel::DirectorFunction &director,
-      const PressureFunction                    &pressure)
+      const PressureFunction                    &pressure,
+      const double                               minimum_stable_step)
       : triangulation(triangulation)
       , shell_model(triangulation, section, director)
       , material(material_parameters, section.shear_correction)
@@ -84,6 +85,7 @@ namespace meshfrac
       const QGauss<2>   in_plane(2);
       const QGauss<1>   through(n_points);
       const double      density = material.density();
+      double            physical_mass = 0, added_mass = 0;
       std::vector<bool> has_node(triangulation.n_vertices(), false);
       frames.resize(triangulation.n_vertices());
       cell_index.assign(triangulation.n_active_cells(),
@@ -97,14 +99,26 @@ namespace meshfrac
             data.dofs      = Shell::element_dofs(dof_handler, cell, order);
             data.thickness = section.thickness(cell->material_id());
             data.volume    = Shell::element_volume(element, n_points);
-            const Vector<double> m =
+            Vector<double> m =
               Shell::element_lumped_mass(element, density, n_points);
+            double omega2 = largest_eigenvalue(
+              Shell::element_stiffness(element, C, n_points), m);
+            physical_mass += density * data.volume;
+            // Selective mass scaling: omega_e^2 goes as 1 / m, so the
+            // factor (minimum omega_e / 2)^2 brings 2 / omega_e to the
+            // minimum.
+            if (const double factor =
+                  minimum_stable_step * minimum_stable_step * omega2 / 4;
+                factor > 1)
+              {
+                m *= factor;
+                omega2 /= factor;
+                added_mass += (factor - 1) * density * data.volume;
+                ++n_scaled_cells;
+              }
             for (unsigned int k = 0; k < ShellElement::n_dofs; ++k)
               mass[data.dofs[k]] += m[k];
-            largest_omega2 =
-              std::max(largest_omega2,
-                       largest_eigenvalue(
-                         Shell::element_stiffness(element, C, n_points), m));
+            largest_omega2 = std::max(largest_omega2, omega2);
 
             for (unsigned int j = 0; j < through.size(); ++j)
               {
@@ -162,6 +176,9 @@ namespace meshfrac
       const MPI_Comm comm = mass.get_mpi_communicator();
       critical_time_step =
         2 / std::sqrt(Utilities::MPI::max(largest_omega2, comm));
+      mass_added_fraction = Utilities::MPI::sum(added_mass, comm) /
+                            Utilities::MPI::sum(physical_mass, comm);
+      n_scaled_cells = Utilities::MPI::sum(n_scaled_cells, comm);
     }
 
 

@@ -50,7 +50,7 @@ namespace meshfrac
       section.thicknesses[Geometry::MidSurfaceIds::wall] =
         geometry.wall_thickness;
       section.thicknesses[Geometry::MidSurfaceIds::notch_strip] =
-        geometry.wall_thickness - geometry.notch_depth;
+        geometry.shell_strip_thickness();
       return section;
     }
 

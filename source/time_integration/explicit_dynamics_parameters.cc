@@ -45,6 +45,17 @@ namespace meshfrac
                           "5",
                           Double(0),
                           "Wall-clock seconds between progress lines.");
+        prm.declare_entry(
+          "Mass scaling time step",
+          "0",
+          Double(0),
+          "Solver/Method = Mindlin shell only: selective mass scaling. Every "
+          "element whose stable step times the Courant factor is below this "
+          "time [s] gets its mass raised to reach it (as LS-DYNA's DT2MS < "
+          "0), so that a few small elements (the notch strip) do not set the "
+          "step of the whole tube; summary.json reports "
+          "added_mass_fraction and mass_scaled_elements. 0 keeps the "
+          "physical masses.");
       }
       prm.leave_subsection();
     }
@@ -61,6 +72,7 @@ namespace meshfrac
         statistics_interval = prm.get_double("Statistics interval");
         output_interval     = prm.get_double("Output interval");
         progress_interval   = prm.get_double("Progress interval");
+        mass_scaling_time_step = prm.get_double("Mass scaling time step");
       }
       prm.leave_subsection();
       require_input(courant_factor > 0 && courant_factor <= 1,

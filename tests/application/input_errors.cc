@@ -132,6 +132,13 @@ main(int argc, char **argv)
                   "Fracture/Fracture energy and Fracture/Flaw spacing are "
                   "for the EFG bonds");
   check_bad_input(log,
+                  "efg_mass_scaling",
+                  "subsection Explicit dynamics\n"
+                  "  set Mass scaling time step = 1e-7\nend\n" +
+                    mesh_only,
+                  "Explicit dynamics/Mass scaling time step is for explicit "
+                  "Mindlin shell runs");
+  check_bad_input(log,
                   "negative_stabilisation",
                   "subsection EFG\n  set Stabilisation factor = -1\nend\n" +
                     mesh_only,

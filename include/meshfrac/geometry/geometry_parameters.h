@@ -1,6 +1,7 @@
 #ifndef meshfrac_geometry_geometry_parameters_h
 #define meshfrac_geometry_geometry_parameters_h
 
+#include <algorithm>
 #include <deal.II/base/parameter_handler.h>
 
 namespace meshfrac
@@ -15,6 +16,16 @@ namespace meshfrac
      */
     struct GeometryParameters
     {
+      /// How the Mindlin shell's mid-surface mesh represents the notch.
+      enum class ShellNotchStrip
+      {
+        /// A strip as wide as the slot, of the ligament's thickness.
+        slot,
+        /// One element of Cell size across, of the thickness that keeps the
+        /// hoop compliance of the slot and the wall beside it.
+        one_cell
+      };
+
       /// Outer diameter of the tube [m].
       double outer_diameter       = 0.0413;
       /// Wall thickness of the tube [m].
@@ -52,6 +63,8 @@ namespace meshfrac
       unsigned int notch_refinement_levels = 0;
       /// Reach of that refinement beyond the slot [m].
       double notch_refinement_margin = 2e-3;
+      /// The notch strip of the shell's mid-surface mesh.
+      ShellNotchStrip shell_notch_strip = ShellNotchStrip::slot;
 
       /// Declare subsection Geometry (with subsection Mesh) in @p prm.
       static void
@@ -68,6 +81,36 @@ namespace meshfrac
        */
       void
       validate() const;
+
+      /**
+       * The width of the shell's notch strip [m]: Notch width, or Cell size
+       * for ShellNotchStrip::one_cell where the cell is wider than the
+       * slot.
+       */
+      double
+      shell_strip_width() const
+      {
+        return shell_notch_strip == ShellNotchStrip::one_cell ?
+                 std::max(notch_width, cell_size) :
+                 notch_width;
+      }
+
+      /**
+       * The thickness of the shell's notch strip [m]: over its width w_s
+       * the hoop compliance of the slot (width w, the ligament t_l = Wall
+       * thickness - Notch depth) in series with the wall t beside it,
+       * w_s / t_s = w / t_l + (w_s - w) / t (doc/shell.md "The notch
+       * strip"); t_l for ShellNotchStrip::slot.
+       */
+      double
+      shell_strip_thickness() const
+      {
+        const double w_s = shell_strip_width(), t = wall_thickness,
+                     t_l = t - notch_depth;
+        return w_s == notch_width ?
+                 t_l :
+                 w_s / (notch_width / t_l + (w_s - notch_width) / t);
+      }
 
       /// Outer radius of the tube [m].
       double

@@ -53,6 +53,14 @@ namespace meshfrac
     cross_section_layout(const GeometryParameters &geometry);
 
     /**
+     * The layout of the shell's mid-surface circle: cross_section_layout()
+     * with the slot sector of GeometryParameters::shell_strip_width() (one
+     * cell across it for ShellNotchStrip::one_cell).
+     */
+    CrossSectionLayout
+    mid_surface_layout(const GeometryParameters &geometry);
+
+    /**
      * One axial segment of the extrusion: its length and the normalised
      * cumulative positions of its cell boundaries.
      */

@@ -44,7 +44,11 @@ namespace meshfrac
      *    (n thickness points of the section), with its history per point;
      *    internal force f_k = int S : dE/dq_k dV;
      *  - lumped mass: the row-sum translational mass and the rotary inertia
-     *    rho h^3/12 per unit area (Shell::element_lumped_mass()), unscaled;
+     *    rho h^3/12 per unit area (Shell::element_lumped_mass()); with a
+     *    minimum stable step, selective mass scaling: an element whose own
+     *    stable step 2 / omega_e is shorter gets its mass multiplied by
+     *    (minimum / (2 / omega_e))^2, which brings it to the minimum
+     *    (doc/shell.md "Mass scaling");
      *  - external force: a follower pressure p(X, t) (at the reference
      *    position X of the point) per unit current mid-surface area along
      *    the current normal (oriented with the directors), 2 x 2 points;
@@ -54,7 +58,8 @@ namespace meshfrac
      *    each element's linear elastic stiffness (Young's modulus and
      *    Poisson's ratio of the section) with its share of the lumped mass
      *    (an upper bound of the assembled system's, covering the in-plane,
-     *    bending, transverse-shear and rotary modes), computed once;
+     *    bending, transverse-shear and rotary modes), computed once with
+     *    the scaled masses;
      *  - erosion: erode() removes a cell's stiffness and its share of the
      *    pressure; its mass stays.
      */
@@ -72,12 +77,17 @@ namespace meshfrac
       using VelocityFunction =
         std::function<dealii::Tensor<1, 3>(const dealii::Point<3> &)>;
 
-      /// @p triangulation must outlive the system.
+      /**
+       * @p triangulation must outlive the system. @p minimum_stable_step > 0
+       * scales the mass of every element whose stable step is shorter
+       * (selective mass scaling); 0 leaves the masses physical.
+       */
       ShellExplicitSystem(const dealii::Triangulation<2, 3>  &triangulation,
                           const Shell::ShellSection          &section,
                           const Material::MaterialParameters &material,
                           const Shell::ShellModel::DirectorFunction &director,
-                          const PressureFunction                    &pressure);
+                          const PressureFunction                    &pressure,
+                          double minimum_stable_step = 0);
 
       /**
        * Hold component @p component of the nodal unknowns (u_x, u_y, u_z,
@@ -212,6 +222,21 @@ namespace meshfrac
       double
       material_volume() const;
 
+      /// The translational mass that mass scaling added, over the physical
+      /// mass (density times material_volume()); 0 without scaling.
+      double
+      added_mass_fraction() const
+      {
+        return mass_added_fraction;
+      }
+
+      /// The number of elements whose mass was scaled, over all ranks.
+      unsigned long long
+      n_mass_scaled_cells() const
+      {
+        return n_scaled_cells;
+      }
+
     private:
       /// An integration point of a cell, in the reference configuration.
       struct PointData
@@ -308,6 +333,8 @@ namespace meshfrac
       std::vector<dealii::types::global_dof_index> constrained_dofs;
       VelocityFunction                             velocity_function;
       double                                       critical_time_step = 0;
+      double                                       mass_added_fraction = 0;
+      unsigned long long                           n_scaled_cells      = 0;
       /// Plastic work of the locally owned cells so far [J].
       double plastic_work = 0;
     };

@@ -26,9 +26,10 @@ namespace meshfrac
 
     /**
      * The section of the tube's shell: Material/Young's modulus and
-     * Poisson's ratio, Geometry/Wall thickness on the wall cells, the
-     * ligament under the notch (wall thickness minus notch depth) on the
-     * notch strip.
+     * Poisson's ratio, Geometry/Wall thickness on the wall cells,
+     * Geometry::GeometryParameters::shell_strip_thickness() on the notch
+     * strip (the ligament under the notch for Mesh/Shell notch strip =
+     * slot).
      */
     Shell::ShellSection
     tube_section(const Geometry::GeometryParameters &geometry,

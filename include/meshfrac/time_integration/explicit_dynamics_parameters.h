@@ -25,6 +25,9 @@ namespace meshfrac
       double output_interval = 0;
       /// Wall seconds between progress lines on the terminal.
       double progress_interval = 5;
+      /// The Mindlin shell's selective mass scaling: the time step every
+      /// element keeps at least [s] (0: physical masses).
+      double mass_scaling_time_step = 0;
 
       /// Declare subsection Explicit dynamics in @p prm.
       static void
