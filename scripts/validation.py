@@ -4,8 +4,10 @@
 Usage: /usr/bin/python3 scripts/validation.py [--figures DIR] OUTPUT_DIR [...]
 
 Reads each run's parameters.prm, summary.json, crack_tips.csv and gauges.csv
-(prm/short_notch.prm, medium_notch.prm, long_notch.prm write output/<case>)
-and prints, as markdown:
+(prm/short_notch.prm, medium_notch.prm, long_notch.prm write output/<case>;
+the Mindlin shell's prm/<case>_shell.prm output/<case>_shell, whose column
+has "-" for the crack measures and its eroded elements) and prints, as
+markdown:
   - the crack table: the reach beyond the notch's ends, each tip's largest
     turn and last advance (arrested if it stopped advancing more than
     ARREST_MARGIN before the end), the circumferential extent, the
@@ -156,9 +158,16 @@ def crack_rows(runs):
         rows.append([label, *values])
 
     s = [r.summary for r in runs]
+
+    def measured(x, key, form, scale=1):
+        """summary key @p key formatted, "-" where the run has none (the
+        shell writes no crack measures)."""
+        return "-" if key not in x else form % (x[key] * scale)
+
+    row("method", [x.get("method", "EFG") for x in s])
     row("notch [mm]", ["%.1f" % (r.notch * 1e3) for r in runs])
-    row("particles, ranks", ["%d, %d" % (x["n_particles"], x["n_mpi_ranks"])
-                             for x in s])
+    row("particles (shell: nodes), ranks",
+        ["%d, %d" % (x["n_particles"], x["n_mpi_ranks"]) for x in s])
     row("wall time to %.0f us [s]" % (s[0]["end_time"] * 1e6),
         ["%.0f" % x["total_wall_time_s"] for x in s])
     row("tips (by id)", [", ".join(tip_labels(r)) for r in runs])
@@ -166,8 +175,8 @@ def crack_rows(runs):
         [", ".join("%.1f" % (t * 1e6) for t in first_advances(r))
          for r in runs])
     row("crack upstream / downstream of the notch [mm]",
-        ["%.1f / %.1f" % (x["crack_upstream"] * 1e3,
-                          x["crack_downstream"] * 1e3) for x in s])
+        [measured(x, "crack_upstream", "%.1f", 1e3) + " / " +
+         measured(x, "crack_downstream", "%.1f", 1e3) for x in s])
     row("largest turn per tip [deg]",
         [", ".join("%.0f" % a for a in x.get("crack_tip_turn_angles", []))
          for x in s])
@@ -175,20 +184,23 @@ def crack_rows(runs):
         [", ".join("%.1f" % a for a in angular_travels(r)) for r in runs])
     row("tips arrested / tips", ["%d / %d" % (arrested(x), len(
         x.get("crack_tip_arrest_times", []))) for x in s])
-    row("largest crack speed [m/s]", ["%.0f" % x["max_crack_speed"]
-                                      for x in s])
+    row("largest crack speed [m/s]",
+        [measured(x, "max_crack_speed", "%.0f") for x in s])
     row("circumferential extent [%]",
-        ["%.1f" % (100 * x["crack_circumferential_extent"]) for x in s])
+        [measured(x, "crack_circumferential_extent", "%.1f", 100)
+         for x in s])
+    row("eroded elements (shell)",
+        [measured(x, "eroded_elements", "%d") for x in s])
     row("fragments", ["%d" % x["fragments"] for x in s])
     row("both cracks > 5 mm beyond the notch",
-        [yes(min(x["crack_upstream"], x["crack_downstream"]) > BEYOND_NOTCH)
-         for x in s])
+        [yes(min(x.get("crack_upstream", 0), x.get("crack_downstream", 0))
+             > BEYOND_NOTCH) for x in s])
     row("a turn (a tip travels >= %.0f deg around the tube)" % TURN_DEGREES,
         [yes(max(angular_travels(r) or [0]) >= TURN_DEGREES) for r in runs])
     row("branching (more tips than the notch's 2)",
         [yes(len(r.tip_histories()) > 2) for r in runs])
     row("extent %.0f-%.0f%%" % tuple(100 * e for e in EXTENT_RANGE),
-        [yes(EXTENT_RANGE[0] <= x["crack_circumferential_extent"]
+        [yes(EXTENT_RANGE[0] <= x.get("crack_circumferential_extent", 0)
              <= EXTENT_RANGE[1]) for x in s])
     return header, rows
 
@@ -369,7 +381,9 @@ def main():
     arguments = parser.parse_args()
     runs = [Run(d) for d in arguments.directories]
     for r in runs:
-        if "crack_upstream" not in r.summary:
+        # The shell erodes elements and writes no crack measures.
+        if (r.summary.get("method") != "Mindlin shell"
+                and "crack_upstream" not in r.summary):
             fail(PROGRAM, "%s: summary.json has no crack keys (Fracture/"
                  "Enable = false?)" % r.directory)
     print(markdown(*crack_rows(runs)))

@@ -15,6 +15,9 @@ namespace meshfrac
       const ChoiceNames<GeometryParameters::ShellNotchStrip> strip_names{
         {"slot", GeometryParameters::ShellNotchStrip::slot},
         {"one cell", GeometryParameters::ShellNotchStrip::one_cell}};
+      const ChoiceNames<GeometryParameters::SlotSector> sector_names{
+        {"whole tube", GeometryParameters::SlotSector::whole_tube},
+        {"notch only", GeometryParameters::SlotSector::notch_only}};
 
       std::string
       show(const std::string &entry, const double value)
@@ -138,6 +141,22 @@ namespace meshfrac
             Double(0),
             "Reach [m] of Notch refinement levels beyond the slot.");
           prm.declare_entry(
+            "Slot sector",
+            sector_names.name(SlotSector::whole_tube),
+            sector_names.pattern(),
+            "The cells between the notch's flank planes z = +-Notch width/2 "
+            "(Cells across notch of them) in the solid mesh. whole tube: "
+            "the notch's cross-section extruded along the whole tube, so a "
+            "row of cells Notch width wide (0.3 mm against 1 mm around the "
+            "rest) runs along the notch line everywhere; the EFG reads the "
+            "hoop strain 14% low in it and 8% high beside it "
+            "(doc/theory.md section 2.8). notch only: beyond the notch's "
+            "ends the row widens linearly over 2 Cell size to Cells across "
+            "notch x Cell size (the vertices move around the circle, the "
+            "flank planes stay planes), so that away from the notch the "
+            "cells are those of a tube without notch; the notch itself is "
+            "unchanged.");
+          prm.declare_entry(
             "Shell notch strip",
             strip_names.name(ShellNotchStrip::slot),
             strip_names.pattern(),
@@ -185,6 +204,7 @@ namespace meshfrac
           notch_refinement_margin =
             prm.get_double("Notch refinement margin");
           shell_notch_strip = strip_names.parse(prm.get("Shell notch strip"));
+          slot_sector       = sector_names.parse(prm.get("Slot sector"));
         }
         prm.leave_subsection();
       }

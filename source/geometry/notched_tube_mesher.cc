@@ -143,6 +143,21 @@ namespace meshfrac
         }
 
       gmsh::model::mesh::generate(3);
+      if (geometry.slot_sector == GeometryParameters::SlotSector::notch_only)
+        {
+          std::vector<std::size_t> tags;
+          std::vector<double>      coordinates, parametric;
+          gmsh::model::mesh::getNodes(
+            tags, coordinates, parametric, -1, -1, true, false);
+          for (unsigned int k = 0; k < tags.size(); ++k)
+            {
+              const auto x = widened_slot_sector(geometry,
+                                                 {{coordinates[3 * k],
+                                                   coordinates[3 * k + 1],
+                                                   coordinates[3 * k + 2]}});
+              gmsh::model::mesh::setNode(tags[k], {x[0], x[1], x[2]}, {});
+            }
+        }
 
       std::map<dealii::types::boundary_id, std::vector<int>> groups;
       for (const int surface : boundary_surfaces)

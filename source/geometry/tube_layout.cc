@@ -79,6 +79,29 @@ namespace meshfrac
 
 
 
+    std::array<double, 3>
+    widened_slot_sector(const GeometryParameters   &g,
+                        const std::array<double, 3> &x)
+    {
+      const double w = g.notch_width,
+                   W = g.cells_across_notch * g.cell_size;
+      const double d = std::max({0., g.notch_start() - x[0],
+                                 x[0] - g.notch_end()});
+      const double r = std::hypot(x[1], x[2]);
+      if (!g.has_notch() || W <= w || d == 0 || r < 0.5 * W)
+        return x;
+      const double width = w + std::min(1., d / (2 * g.cell_size)) * (W - w);
+      const double from = std::asin(0.5 * w / r), to = std::asin(0.5 * width / r);
+      const double theta = std::atan2(x[2], x[1]), angle = std::abs(theta);
+      const double moved =
+        angle <= from ? angle * to / from :
+                        to + (angle - from) * (M_PI - to) / (M_PI - from);
+      const double turned = std::copysign(moved, theta);
+      return {{x[0], r * std::cos(turned), r * std::sin(turned)}};
+    }
+
+
+
     CrossSectionLayout
     mid_surface_layout(const GeometryParameters &g)
     {

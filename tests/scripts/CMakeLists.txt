@@ -1,7 +1,8 @@
 # The scripts' tests (plain CTest, not deal.II pickup tests): a small EFG
 # run on 2 ranks and a small Mindlin shell run (fixtures), scripts/render.py
 # on both (skipped, exit code 77, where ParaView is not installed),
-# scripts/report.py and scripts/validation.py on the EFG run, and the
+# scripts/report.py on the EFG run, scripts/validation.py on both,
+# scripts/stack_frames.py on frames it writes, and the
 # parameter reference
 # doc/parameters.md against the executables' --print-parameters.
 find_program(MESHFRAC_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
@@ -43,9 +44,13 @@ set_tests_properties(scripts/report PROPERTIES
 
 add_test(NAME scripts/validation
   COMMAND ${MESHFRAC_PYTHON} ${_here}/check_validation.py ${CMAKE_SOURCE_DIR}
-          ${_runs}/small_efg_run)
+          ${_runs}/small_efg_run ${_runs}/small_shell_run)
 set_tests_properties(scripts/validation PROPERTIES
-  FIXTURES_REQUIRED small_efg_run)
+  FIXTURES_REQUIRED "small_efg_run;small_shell_run")
+
+add_test(NAME scripts/stack_frames
+  COMMAND ${MESHFRAC_PYTHON} ${_here}/check_stack_frames.py ${CMAKE_SOURCE_DIR}
+          ${_runs}/stack_frames)
 
 add_test(NAME scripts/parameters_reference
   COMMAND ${MESHFRAC_PYTHON} ${CMAKE_SOURCE_DIR}/scripts/generate_parameters.py
@@ -53,4 +58,4 @@ add_test(NAME scripts/parameters_reference
 
 set_tests_properties(scripts/small_efg_run scripts/small_shell_run
   scripts/render_efg scripts/render_shell scripts/report scripts/validation
-  scripts/parameters_reference PROPERTIES ENVIRONMENT "${_environment}")
+  scripts/stack_frames scripts/parameters_reference PROPERTIES ENVIRONMENT "${_environment}")

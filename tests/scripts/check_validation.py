@@ -1,11 +1,13 @@
 #!/usr/bin/python3
 """ctest of scripts/validation.py (tests/scripts/CMakeLists.txt).
 
-Usage: check_validation.py SOURCE_DIR OUTPUT_DIR
+Usage: check_validation.py SOURCE_DIR OUTPUT_DIR SHELL_OUTPUT_DIR
 
 On the small EFG run (a notched tube with crack tips, 3 us): validation.py
 refuses a missing directory with one line and exit status 1, prints the
-crack and gauge tables, and its references hold their closed forms:
+crack and gauge tables (also beside the small shell run, which has no crack
+measures: its column shows "-" for them and its eroded elements), and its
+references hold their closed forms:
   - the Taylor-Zeldovich wall pressure is P_CJ at the front and the plateau
     p3 of the two-gamma gas behind x = c3 t (cj_equilibrium.two_gamma_cj),
     p1 ahead of the front, to round-off;
@@ -22,7 +24,7 @@ import sys
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from script_checks import check, check_refuses_missing_directory  # noqa: E402
 
-source, directory = sys.argv[1:3]
+source, directory, shell_directory = sys.argv[1:4]
 script = os.path.join(source, "scripts", "validation.py")
 check_refuses_missing_directory(script, directory)
 
@@ -32,6 +34,20 @@ check(run.returncode == 0 and "| fragments |" in run.stdout
       and "breathing reference" in run.stdout,
       "the crack and gauge tables printed (exit status %d%s)"
       % (run.returncode, (": " + run.stderr.strip()) if run.stderr else ""))
+
+both = subprocess.run([sys.executable, script, directory, shell_directory],
+                      capture_output=True, text=True)
+method_row = [line for line in both.stdout.splitlines()
+              if line.startswith("| method |")]
+eroded_row = [line for line in both.stdout.splitlines()
+              if line.startswith("| eroded elements (shell) |")]
+check(both.returncode == 0 and method_row
+      and method_row[0].split("|")[2:4] == [" EFG ", " Mindlin shell "]
+      and eroded_row and eroded_row[0].split("|")[2] == " - "
+      and eroded_row[0].split("|")[3].strip().isdigit(),
+      "EFG and shell side by side: %s %s (exit status %d%s)"
+      % (method_row, eroded_row, both.returncode,
+         (": " + both.stderr.strip()) if both.stderr else ""))
 
 sys.path.insert(0, os.path.join(source, "scripts"))
 import cj_equilibrium  # noqa: E402

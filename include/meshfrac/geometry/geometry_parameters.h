@@ -26,6 +26,17 @@ namespace meshfrac
         one_cell
       };
 
+      /// Where the solid mesh's slot sector (the cells between the notch's
+      /// flank planes) is as narrow as the slot.
+      enum class SlotSector
+      {
+        /// Along the whole tube: the extrusion of the notch's section.
+        whole_tube,
+        /// Along the notch only: beyond its ends the sector widens to
+        /// Cells across notch x Cell size.
+        notch_only
+      };
+
       /// Outer diameter of the tube [m].
       double outer_diameter       = 0.0413;
       /// Wall thickness of the tube [m].
@@ -65,6 +76,8 @@ namespace meshfrac
       double notch_refinement_margin = 2e-3;
       /// The notch strip of the shell's mid-surface mesh.
       ShellNotchStrip shell_notch_strip = ShellNotchStrip::slot;
+      /// Where the solid mesh's slot sector is as narrow as the slot.
+      SlotSector slot_sector = SlotSector::whole_tube;
 
       /// Declare subsection Geometry (with subsection Mesh) in @p prm.
       static void

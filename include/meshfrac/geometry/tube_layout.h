@@ -1,6 +1,7 @@
 #ifndef meshfrac_geometry_tube_layout_h
 #define meshfrac_geometry_tube_layout_h
 
+#include <array>
 #include <meshfrac/geometry/geometry_parameters.h>
 #include <string>
 #include <vector>
@@ -51,6 +52,22 @@ namespace meshfrac
     /// The layout of the cross-section of @p geometry.
     CrossSectionLayout
     cross_section_layout(const GeometryParameters &geometry);
+
+    /**
+     * Where GeometryParameters::SlotSector::notch_only moves the vertex at
+     * @p x of the solid mesh: at the axial distance d beyond the notch's
+     * ends the slot sector's half-width goes from w/2 (d = 0) linearly to
+     * W/2 = Cells across notch x Cell size / 2 (d >= 2 Cell size); a
+     * vertex at angle theta from the notch line on its circle of radius r
+     * moves on that circle, in the sector by the ratio of the sector's
+     * half-angles asin(W_d / 2r) / asin(w / 2r), beside it so that the rest
+     * of the circle is divided in the same proportions. Planes z = const in
+     * the sector stay planes. Identity along the notch, without a notch or
+     * where W <= w.
+     */
+    std::array<double, 3>
+    widened_slot_sector(const GeometryParameters   &geometry,
+                        const std::array<double, 3> &x);
 
     /**
      * The layout of the shell's mid-surface circle: cross_section_layout()
