@@ -37,7 +37,10 @@ def read_geometry(prm_file):
             section.pop()
         elif line.startswith("set") and section and section[0] == "Geometry":
             name, value = re.match(r"set\s+(.*?)\s*=\s*(.*)", line).groups()
-            values[name] = float(value)
+            try:
+                values[name] = float(value)
+            except ValueError:  # a choice (Mesh/Slot sector, ...)
+                pass
     return values
 
 

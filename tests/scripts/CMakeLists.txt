@@ -2,7 +2,8 @@
 # run on 2 ranks and a small Mindlin shell run (fixtures), scripts/render.py
 # on both (skipped, exit code 77, where ParaView is not installed),
 # scripts/report.py on the EFG run, scripts/validation.py on both,
-# scripts/stack_frames.py on frames it writes, and the
+# scripts/plot_mesh.py on the EFG run, scripts/stack_frames.py on frames it
+# writes, and the
 # parameter reference
 # doc/parameters.md against the executables' --print-parameters.
 find_program(MESHFRAC_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
@@ -48,6 +49,12 @@ add_test(NAME scripts/validation
 set_tests_properties(scripts/validation PROPERTIES
   FIXTURES_REQUIRED "small_efg_run;small_shell_run")
 
+add_test(NAME scripts/plot_mesh
+  COMMAND ${MESHFRAC_PYTHON} ${_here}/check_plot_mesh.py ${CMAKE_SOURCE_DIR}
+          ${_runs}/small_efg_run)
+set_tests_properties(scripts/plot_mesh PROPERTIES
+  FIXTURES_REQUIRED small_efg_run)
+
 add_test(NAME scripts/stack_frames
   COMMAND ${MESHFRAC_PYTHON} ${_here}/check_stack_frames.py ${CMAKE_SOURCE_DIR}
           ${_runs}/stack_frames)
@@ -58,4 +65,4 @@ add_test(NAME scripts/parameters_reference
 
 set_tests_properties(scripts/small_efg_run scripts/small_shell_run
   scripts/render_efg scripts/render_shell scripts/report scripts/validation
-  scripts/stack_frames scripts/parameters_reference PROPERTIES ENVIRONMENT "${_environment}")
+  scripts/plot_mesh scripts/stack_frames scripts/parameters_reference PROPERTIES ENVIRONMENT "${_environment}")
