@@ -85,7 +85,7 @@ namespace meshfrac
       const QGauss<2>   in_plane(2);
       const QGauss<1>   through(n_points);
       const double      density = material.density();
-      double            physical_mass = 0, added_mass = 0;
+      double            added_mass = 0;
       std::vector<bool> has_node(triangulation.n_vertices(), false);
       frames.resize(triangulation.n_vertices());
       cell_index.assign(triangulation.n_active_cells(),
@@ -103,7 +103,6 @@ namespace meshfrac
               Shell::element_lumped_mass(element, density, n_points);
             double omega2 = largest_eigenvalue(
               Shell::element_stiffness(element, C, n_points), m);
-            physical_mass += density * data.volume;
             // Selective mass scaling: omega_e^2 goes as 1 / m, so the
             // factor (minimum omega_e / 2)^2 brings 2 / omega_e to the
             // minimum.
@@ -177,7 +176,7 @@ namespace meshfrac
       critical_time_step =
         2 / std::sqrt(Utilities::MPI::max(largest_omega2, comm));
       mass_added_fraction = Utilities::MPI::sum(added_mass, comm) /
-                            Utilities::MPI::sum(physical_mass, comm);
+                            (density * material_volume());
       n_scaled_cells = Utilities::MPI::sum(n_scaled_cells, comm);
     }
 

@@ -61,8 +61,9 @@ namespace meshfrac
      * vertex at angle theta from the notch line on its circle of radius r
      * moves on that circle, in the sector by the ratio of the sector's
      * half-angles asin(W_d / 2r) / asin(w / 2r), beside it so that the rest
-     * of the circle is divided in the same proportions. Planes z = const in
-     * the sector stay planes. Identity along the notch, without a notch or
+     * of the circle is divided in the same proportions. The flank planes
+     * z = +-w/2 go to the planes z = +-W_d/2. Identity along the notch,
+     * without a notch or
      * where W <= w.
      */
     std::array<double, 3>
