@@ -1,6 +1,9 @@
 // The notched tube of meshfrac, as a gmsh .geo script: the same construction
 // as source/geometry/notched_tube_mesher.cc (gmsh C++ API), with the same
-// parameters, for users who want to look at it in the gmsh GUI.
+// parameters, for users who want to look at it in the gmsh GUI. It draws
+// the slot's row of cells along the whole tube (Geometry/Mesh/Slot sector =
+// whole tube); meshfrac's default, notch only, then moves the vertices of
+// that row beyond the notch's ends on their circles (doc/theory.md 2.8).
 //
 //   gmsh meshes/notched_tube.geo                       (GUI, defaults)
 //   gmsh -3 meshes/notched_tube.geo -o tube.msh \

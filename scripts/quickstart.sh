@@ -13,7 +13,7 @@ cmake --build build -j"$(nproc)" >> build.log
 ranks=$(( $(nproc) < 2 ? 1 : 2 ))
 mpirun -np "$ranks" ./build/meshfrac prm/demo.prm
 /usr/bin/python3 scripts/plot_mesh.py output/demo
-/usr/bin/python3 scripts/plot_fracture.py output/demo 0.04 0.11
+/usr/bin/python3 scripts/plot_fracture.py output/demo 0.02 0.14
 /usr/bin/python3 scripts/render.py output/demo
 /usr/bin/python3 scripts/report.py output/demo
 echo "quickstart: done; open $PWD/output/demo/report.html (the 3D renders and" \

@@ -142,7 +142,7 @@ namespace meshfrac
             "Reach [m] of Notch refinement levels beyond the slot.");
           prm.declare_entry(
             "Slot sector",
-            sector_names.name(SlotSector::whole_tube),
+            sector_names.name(SlotSector::notch_only),
             sector_names.pattern(),
             "The cells between the notch's flank planes z = +-Notch width/2 "
             "(Cells across notch of them) in the solid mesh. whole tube: "

@@ -3,7 +3,10 @@
 // file with the same parameters (-setnumber) gives the same number of cells
 // and the same volume and boundary areas to round-off (1e-12 relative: both
 // place the same vertices by the same formulas; only the order of the
-// floating-point sums differs).
+// floating-point sums differs). The .geo file draws the slot's row of cells
+// along the whole tube (Geometry/Mesh/Slot sector = whole tube, which the
+// API mesh is compared in); the default notch only moves the vertices of
+// that row beyond the notch's ends afterwards (doc/theory.md section 2.8).
 
 #include "tests.h"
 
@@ -101,6 +104,7 @@ main(int argc, char **argv)
   notched.refined_zone_length     = 0.015;
   notched.cells_through_thickness = 3;
   notched.cells_across_notch      = 2;
+  notched.slot_sector = Geometry::GeometryParameters::SlotSector::whole_tube;
   compare(log, "notched", notched);
 
   Geometry::GeometryParameters plain = notched;

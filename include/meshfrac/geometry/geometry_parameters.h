@@ -77,7 +77,7 @@ namespace meshfrac
       /// The notch strip of the shell's mid-surface mesh.
       ShellNotchStrip shell_notch_strip = ShellNotchStrip::slot;
       /// Where the solid mesh's slot sector is as narrow as the slot.
-      SlotSector slot_sector = SlotSector::whole_tube;
+      SlotSector slot_sector = SlotSector::notch_only;
 
       /// Declare subsection Geometry (with subsection Mesh) in @p prm.
       static void
