@@ -28,13 +28,15 @@ through the wall: 3 layers; `tube_125k.prm`); LAMMPS gets the same
 cylindrical lattice (3 x 127 x 329) from `lammps_tube.py`, each particle with
 volume V_tube / N, lattice spacing Delta = (V_tube / N)^(1/3) = 0.666 mm (the
 cubic lattice of the same particle density) and horizon 3.015 Delta =
-2.01 mm (about the size of meshfrac's 2 mm supports).""",
+2.01 mm (about the size of meshfrac's supports: ellipsoids of semi-axes
+2 mm along and around, 0.89 mm through the wall).""",
     "section_03mm": """The standard peridynamic set-up at equal resolution: a 30 mm section of the
 same tube; LAMMPS on a simple cubic lattice of 0.3 mm inside the wall
 (`lammps_tube.py --lattice cubic`: 3 points through the 0.89 mm wall, volume
 Delta^3 each) with horizon 3.015 Delta = 0.9045 mm; meshfrac with 0.3 mm
 cells along and around and 2 through the wall (3 particle layers;
-`section_03mm.prm`, supports 2 x the longest edge = 0.89 mm).""",
+`section_03mm.prm`; supports: ellipsoids of semi-axes 0.6 mm along and
+around, 0.89 mm through the wall).""",
 }
 
 
@@ -222,13 +224,14 @@ Both codes run an unnotched section of the experiment's tube under a sudden
 load, in the two set-ups below.
 
 - meshfrac: Al 6061-T6 (E = 69 GPa, nu = 0.33, rho = 2719), fixed ends, a
-  sudden 1 MPa internal pressure, support 2 x the longest cell edge, time
+  sudden 1 MPa internal pressure, the default supports (`EFG/Support shape
+  = ellipsoid`: semi-axes 2 x the cell spacing in each direction), time
   step 0.5 x shortest edge / wave speed, in four variants:
-  - meshfrac-gauss: the cell Gauss integration (2x2x2 points per cell and
-    2x2 per face), elastic, fracture off;
-  - meshfrac-nodal: `EFG/Integration = particles` (stabilised nodal
-    integration, one point per particle, the stabilisation over the 12
-    nearest particles of each support), elastic, fracture off;
+  - meshfrac-nodal: the default `EFG/Integration = particles` (stabilised
+    nodal integration, one point per particle, the stabilisation over the
+    12 nearest particles of each support), elastic, fracture off;
+  - meshfrac-gauss: `EFG/Integration = cell Gauss` (2x2x2 points per cell
+    and 2x2 per face), elastic, fracture off;
   - meshfrac-gauss-fracture, meshfrac-nodal-fracture: the same with
     `Fracture/Enable = true` and the Zhou viscoplastic model, every other
     entry at its default (the criterion is evaluated, the bonds and the

@@ -13,8 +13,10 @@
 # build_dir (default: build/ next to benchmarks/) holds the meshfrac
 # executable; the runs go to build_dir/benchmarks/explicit_throughput/. Per
 # round, rank count and set-up the codes alternate: the meshfrac variants
-# (gauss, nodal: the integration, fracture off, elastic; gauss-fracture,
-# nodal-fracture: Fracture/Enable = true and the default Zhou model), then
+# (nodal: the default EFG entries, stabilised nodal integration on
+# ellipsoidal supports; gauss: EFG/Integration = cell Gauss; both elastic,
+# fracture off; gauss-fracture, nodal-fracture: the same with
+# Fracture/Enable = true and the default Zhou model), then
 # LAMMPS. Prints the tables and the ratios meshfrac / LAMMPS and writes
 # results.md next to this script (RESULTS=file writes elsewhere).
 # Environment: LMP (the LAMMPS executable, default lmp), LAMMPS_STEPS
@@ -91,7 +93,7 @@ for round in $(seq "$rounds"); do
         sed "s|^set Output directory = .*|set Output directory = $dir|" \
           "$here/$setup.prm" > "$dir.prm"
         case $variant in
-          nodal*) printf 'subsection EFG\n  set Integration = particles\nend\n' >> "$dir.prm" ;;
+          gauss*) printf 'subsection EFG\n  set Integration = cell Gauss\nend\n' >> "$dir.prm" ;;
         esac
         case $variant in
           *-fracture) printf 'subsection Fracture\n  set Enable = true\nend\nsubsection Material\n  set Model = Zhou viscoplastic\nend\n' >> "$dir.prm" ;;

@@ -17,24 +17,30 @@ namespace meshfrac
       particles = &search.get_particles();
       bond_start.assign(1, 0);
       partner.clear();
-      // Both radii shrunk by a relative tolerance: on a lattice many pairs
-      // lie exactly at the support radius, and round-off (a rotated
-      // lattice) must not decide whether they are bonded.
-      constexpr double          relative_tolerance = 1e-9;
+      // A bond joins two particles that lie in each other's support, so
+      // that the relation is symmetric (ellipsoids of neighbouring
+      // particles differ) and both owners of a bond across ranks keep it.
+      // Both supports are shrunk by a relative tolerance: on a lattice many
+      // pairs lie exactly at the support radius, and round-off (a rotated
+      // lattice) must not decide whether they are bonded. For spheres this
+      // is |X_i - X_j| < (1 - tolerance) min(r_i, r_j).
+      constexpr double relative_tolerance = 1e-9;
+      const auto       in_support = [this](const unsigned int centre,
+                                     const unsigned int owner) {
+        return (particles->support_stretch(owner) *
+                (particles->position(centre) - particles->position(owner)))
+                 .norm() <
+               (1 - relative_tolerance) * particles->support_radius(owner);
+      };
       std::vector<unsigned int> covering;
       for (unsigned int i = 0; i < particles->n_locally_owned(); ++i)
         {
           const Point<3> &x = particles->position(i);
           search.find(x, false, covering);
           for (const unsigned int j : covering)
-            {
-              const double reach = (1 - relative_tolerance) *
-                                   std::min(particles->support_radius(i),
-                                            particles->support_radius(j));
-              if (j != i && x.distance(particles->position(j)) < reach &&
-                  !visibility.blocked(x, particles->position(j)))
-                partner.push_back(j);
-            }
+            if (j != i && in_support(i, j) && in_support(j, i) &&
+                !visibility.blocked(x, particles->position(j)))
+              partner.push_back(j);
           bond_start.push_back(partner.size());
         }
       broken.assign(partner.size(), false);

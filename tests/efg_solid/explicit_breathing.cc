@@ -27,7 +27,11 @@
 // stabilised nodal run passes the same checks and follows the Gauss run's
 // hoop strain history to 1% (RMS); without stabilisation the history is
 // polluted by oscillating coefficient modes (more than 3%, 6% measured
-// over 10 periods). Same output on 1 and 2 ranks.
+// over 10 periods). The supports are spheres (2 x the longest edge, 4 mm:
+// 151 particles expected per support): on the default ellipsoids (4 x 4 x
+// 0.89 mm semi-axes, 33.5 particles) the unstabilised history stays within
+// 0.1% of the Gauss run's over these 3.3 periods, so the pollution check
+// needs the sphere. Same output on 1 and 2 ranks.
 
 #include "explicit_test_tools.h"
 #include "tests.h"
@@ -48,7 +52,8 @@ namespace
   std::string
   integration_input(const std::string &integration, const double alpha)
   {
-    return "subsection EFG\n  set Integration = " + integration +
+    return "subsection EFG\n  set Support shape = sphere\n"
+           "  set Integration = " + integration +
            "\n  set Stabilisation factor = " + std::to_string(alpha) +
            "\nend\nsubsection Fracture\n  set Enable = false\nend\n";
   }

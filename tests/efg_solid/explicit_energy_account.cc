@@ -28,7 +28,12 @@
 //     t = T/4 (strain at its peak there): their stored energy goes into the
 //     separation energy;
 //  5. elastic with the stabilised nodal integration (the stabilisation
-//     energy is part of E_stored).
+//     energy is part of E_stored);
+//  6. case 4 with nodal integration: the slab's particles deactivated,
+//     then rebuild_near() with no new obstacle, which the fracture model
+//     calls after every insertion of facets and which brings the
+//     stabilisation's diagonal up to date (the points' stabilisation
+//     energy goes to the separation energy too).
 //
 // Tolerance: 0.25% of the peak energy on the account and on the work
 // balance. Why a consistent law stays well below it: for an elastic step
@@ -165,8 +170,9 @@ namespace
                                                        width,
                                                        thickness));
     meshfrac::EFG::EFGParameters efg;
-    if (c.nodal)
-      efg.integration = meshfrac::EFG::EFGParameters::Integration::particles;
+    efg.integration =
+      c.nodal ? meshfrac::EFG::EFGParameters::Integration::particles :
+                meshfrac::EFG::EFGParameters::Integration::cell_gauss;
     MaterialParameters material;
     material.model = c.model;
     std::unique_ptr<MaterialModel> model =
@@ -204,6 +210,8 @@ namespace
               if (std::abs(system.reference_point(q)[0] - 0.5 * length) <
                   1.25e-3)
                 system.deactivate(q);
+            if (c.nodal)
+              system.rebuild_near({}, 0);
             deactivated = true;
           }
         meshfrac::TimeIntegration::EnergyBalance balance = info.energy;
@@ -233,7 +241,13 @@ main(int argc, char **argv)
     {"elastic, 1% stiffer update", Model::elastic, 5, true},
     {"Zhou", Model::zhou_viscoplastic, 30},
     {"elastic, slab deactivated", Model::elastic, 5, false, true},
-    {"elastic, nodal integration", Model::elastic, 5, false, false, true}};
+    {"elastic, nodal integration", Model::elastic, 5, false, false, true},
+    {"elastic, slab deactivated, nodal integration",
+     Model::elastic,
+     5,
+     false,
+     true,
+     true}};
 
   log << std::fixed << std::setprecision(4);
   for (const Case &c : cases)

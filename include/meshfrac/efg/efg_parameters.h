@@ -62,7 +62,7 @@ namespace meshfrac
       /// section 2.3).
       double support_factor = 2.0;
       /// The shape of the supports (EFG/Support shape).
-      SupportShape support_shape = SupportShape::sphere;
+      SupportShape support_shape = SupportShape::ellipsoid;
       /// Where the particles are (EFG/Particle placement).
       ParticlePlacement particle_placement = ParticlePlacement::mesh_vertices;
       /// Gauss points per direction on the background cells and faces.
@@ -76,7 +76,7 @@ namespace meshfrac
        * (stabilised nodal integration: one point per particle, weight = its
        * volume).
        */
-      Integration integration = Integration::cell_gauss;
+      Integration integration = Integration::particles;
       /**
        * Nodal integration: weight alpha of the penalty on the non-affine
        * part of the coefficients in each support, relative to the P-wave

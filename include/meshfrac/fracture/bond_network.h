@@ -16,7 +16,9 @@ namespace meshfrac
   {
     /**
      * The bonds between particles: every pair I, J of particles within the
-     * support of each other, |X_I - X_J| < min(r_I, r_J), that see each other
+     * support of each other, |T_I (X_J - X_I)| < r_I and |T_J (X_I - X_J)| <
+     * r_J (doc/theory.md section 4.5; for spheres |X_I - X_J| < min(r_I,
+     * r_J)), that see each other
      * (the segment crosses no obstacle of the visibility: the notch's flanks
      * are not bonded). A bond is broken, for good, when a crack facet comes
      * to cross it.
