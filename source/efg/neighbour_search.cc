@@ -55,8 +55,7 @@ namespace meshfrac
         [&](const std::pair<BoundingBox<dim>, unsigned int> &leaf) {
           const unsigned int i = leaf.second;
           const double       r = scale * particles.support_radius(i);
-          if ((particles.support_stretch(i) * (x - particles.position(i)))
-                .norm_square() < r * r)
+          if (particles.support_offset(i, x).norm_square() < r * r)
             result.push_back(i);
         };
       (enlarged ? large : regular)

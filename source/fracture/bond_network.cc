@@ -27,8 +27,7 @@ namespace meshfrac
       constexpr double relative_tolerance = 1e-9;
       const auto       in_support = [this](const unsigned int centre,
                                      const unsigned int owner) {
-        return (particles->support_stretch(owner) *
-                (particles->position(centre) - particles->position(owner)))
+        return particles->support_offset(owner, particles->position(centre))
                  .norm() <
                (1 - relative_tolerance) * particles->support_radius(owner);
       };

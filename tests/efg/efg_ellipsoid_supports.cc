@@ -77,13 +77,11 @@ main(int argc, char **argv)
         shape == EFG::EFGParameters::SupportShape::ellipsoid;
       const std::string name =
         EFG::EFGParameters::support_shape_names().name(shape);
-      EFG::EFGParameters parameters;
-      parameters.support_shape = shape;
-      EFG::ParticleSet<3> particles;
-      particles.build(tria, parameters);
-      EFG::NeighbourSearch<3> search(particles,
-                                     parameters.fallback_support_factor);
-      EFG::ShapeTable<3>      cells, faces;
+      const meshfrac_test::ShapedSupports supports(tria, shape);
+      const EFG::EFGParameters           &parameters = supports.parameters;
+      const EFG::ParticleSet<3>          &particles  = supports.particles;
+      const EFG::NeighbourSearch<3>      &search     = supports.search;
+      EFG::ShapeTable<3>                  cells, faces;
       cells.reinit_cells(tria, parameters.quadrature_order);
       cells.compute(search, nullptr, parameters.conditioning_threshold);
       faces.reinit_boundary_faces(tria, parameters.quadrature_order);

@@ -1,15 +1,18 @@
 #ifndef meshfrac_tests_efg_test_tools_h
 #define meshfrac_tests_efg_test_tools_h
 
-// Helpers shared by the EFG tests: a deterministic irregular particle cloud
-// and the MLS identities.
+// Helpers shared by the EFG tests: a deterministic irregular particle cloud,
+// the MLS identities and the particles of a mesh with their search.
 
 #include "tests.h"
 
 #include <array>
 #include <cmath>
 #include <deal.II/base/point.h>
+#include <deal.II/distributed/tria.h>
+#include <meshfrac/efg/efg_parameters.h>
 #include <meshfrac/efg/efg_values.h>
+#include <meshfrac/efg/neighbour_search.h>
 #include <meshfrac/efg/particle_set.h>
 #include <meshfrac/efg/shape_table.h>
 #include <vector>
@@ -122,6 +125,45 @@ namespace meshfrac_test
       w = nan_max_over_ranks(w, MPI_COMM_WORLD);
     return worst;
   }
+  /**
+   * The particles on the vertices of @p tria with supports of @p shape (every
+   * other EFG entry at its default) and the neighbour search over them.
+   */
+  struct ShapedSupports
+  {
+    ShapedSupports(
+      const dealii::parallel::distributed::Triangulation<3> &tria,
+      const meshfrac::EFG::EFGParameters::SupportShape       shape)
+      : parameters(with_shape(shape))
+      , particles(built(tria, parameters))
+      , search(particles, parameters.fallback_support_factor)
+    {}
+
+    /// The EFG entries: the defaults with @p shape.
+    meshfrac::EFG::EFGParameters      parameters;
+    /// The particles on the vertices.
+    meshfrac::EFG::ParticleSet<3>     particles;
+    /// The search over their supports.
+    meshfrac::EFG::NeighbourSearch<3> search;
+
+  private:
+    static meshfrac::EFG::EFGParameters
+    with_shape(const meshfrac::EFG::EFGParameters::SupportShape shape)
+    {
+      meshfrac::EFG::EFGParameters parameters;
+      parameters.support_shape = shape;
+      return parameters;
+    }
+
+    static meshfrac::EFG::ParticleSet<3>
+    built(const dealii::parallel::distributed::Triangulation<3> &tria,
+          const meshfrac::EFG::EFGParameters                    &parameters)
+    {
+      meshfrac::EFG::ParticleSet<3> particles;
+      particles.build(tria, parameters);
+      return particles;
+    }
+  };
 } // namespace meshfrac_test
 
 #endif

@@ -19,6 +19,7 @@
 // particle in its partner's; n_bonds() is the brute-force number of pairs;
 // the same output on 1 and 2 ranks.
 
+#include "efg/efg_test_tools.h"
 #include "tests.h"
 #include "tube_mesh_tools.h"
 
@@ -99,15 +100,11 @@ main(int argc, char **argv)
     {
       const std::string name =
         EFG::EFGParameters::support_shape_names().name(shape);
-      EFG::EFGParameters parameters;
-      parameters.support_shape = shape;
-      EFG::ParticleSet<3> particles;
-      particles.build(tria, parameters);
-      EFG::NeighbourSearch<3> search(particles,
-                                     parameters.fallback_support_factor);
-      EFG::Visibility<3>      visibility;
-      Fracture::BondNetwork   bonds;
-      bonds.build(search, visibility);
+      const meshfrac_test::ShapedSupports supports(tria, shape);
+      const EFG::ParticleSet<3>          &particles = supports.particles;
+      EFG::Visibility<3>                  visibility;
+      Fracture::BondNetwork               bonds;
+      bonds.build(supports.search, visibility);
 
       // Brute force over all pairs: the degree of every particle, the
       // number of bonds and of the pairs covered one way only.

@@ -124,6 +124,18 @@ namespace meshfrac
         return stretches[i];
       }
 
+      /**
+       * The offset of @p x from local particle @p i in the metric of its
+       * support, T_i (x - X_i): @p x lies in the support where its norm is
+       * below support_radius(i). The one definition of support coverage,
+       * shared by the neighbour search and the bond network.
+       */
+      dealii::Tensor<1, dim>
+      support_offset(const unsigned int i, const dealii::Point<dim> &x) const
+      {
+        return stretches[i] * (x - positions[i]);
+      }
+
       /// All support stretches (owned, then ghosts).
       const std::vector<dealii::SymmetricTensor<2, dim>> &
       get_support_stretches() const
