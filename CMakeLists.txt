@@ -73,6 +73,16 @@ set(MESHFRAC_PRECOMPILED_HEADERS
   <deal.II/lac/la_parallel_vector.h> <deal.II/lac/vector.h>
   <deal.II/numerics/rtree.h>)
 target_precompile_headers(meshfrac_library PRIVATE ${MESHFRAC_PRECOMPILED_HEADERS})
+# No fused multiply-add anywhere: the x86-64-v4 clones of the kernels
+# (include/meshfrac/core/kernel_clones.h) then round as the portable code,
+# and on the portable x86-64 target (no FMA instructions) the flag changes
+# nothing.
+target_compile_options(meshfrac_library PRIVATE -ffp-contract=off)
+option(MESHFRAC_KERNEL_CLONES
+  "Compile the explicit step's kernels for x86-64-v4 too (GCC, picked at run time)" ON)
+if(MESHFRAC_KERNEL_CLONES)
+  target_compile_definitions(meshfrac_library PRIVATE MESHFRAC_WITH_KERNEL_CLONES)
+endif()
 # The kernels of the explicit step (gather, scatter, material update) run
 # 10^4 - 10^5 times per study: -O3 (vectorisation) on top of deal.II's -O2,
 # and -fno-semantic-interposition so that the per-point helpers of these
@@ -81,6 +91,7 @@ target_precompile_headers(meshfrac_library PRIVATE ${MESHFRAC_PRECOMPILED_HEADER
 # this flag alone was within the noise of the shared machine).
 set_source_files_properties(
   ${CMAKE_SOURCE_DIR}/source/efg_solid/efg_explicit_system.cc
+  ${CMAKE_SOURCE_DIR}/source/efg_solid/nodal_stabilisation.cc
   ${CMAKE_SOURCE_DIR}/source/material/hypoelastic_model.cc
   ${CMAKE_SOURCE_DIR}/source/shell/shell_explicit_system.cc
   ${CMAKE_SOURCE_DIR}/source/shell/shell_element.cc

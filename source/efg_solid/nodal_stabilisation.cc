@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <deal.II/base/symmetric_tensor.h>
 #include <deal.II/lac/vector_operation.h>
+#include <meshfrac/core/kernel_clones.h>
 #include <meshfrac/efg_solid/nodal_stabilisation.h>
 
 namespace meshfrac
@@ -116,7 +117,7 @@ namespace meshfrac
 
 
 
-    Tensor<2, 3>
+    MESHFRAC_KERNEL_CLONES Tensor<2, 3>
     NodalStabilisation::gather(const unsigned int q, const DistributedVector &u)
     {
       // One pass over the entries: F, and over the first n_fit entries
@@ -169,7 +170,7 @@ namespace meshfrac
 
 
 
-    void
+    MESHFRAC_KERNEL_CLONES void
     NodalStabilisation::scatter(const unsigned int  q,
                                 const Tensor<2, 3> &P,
                                 const Tensor<2, 3> &F,

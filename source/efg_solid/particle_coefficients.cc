@@ -34,18 +34,6 @@ namespace meshfrac
 
 
 
-    Tensor<1, 3>
-    ParticleCoefficients::coefficient_at(const DistributedVector &vector,
-                                         const unsigned int       first)
-    {
-      Tensor<1, 3> u;
-      for (unsigned int c = 0; c < 3; ++c)
-        u[c] = vector.local_element(first + c);
-      return u;
-    }
-
-
-
     void
     ParticleCoefficients::gather_group(const EFG::ShapeTable<3> &table,
                                        const unsigned int        g,

@@ -45,9 +45,16 @@ namespace meshfrac
 
       /// The coefficient of @p vector whose x component has local element
       /// @p first.
+      /// Inline: it sits in the innermost loops of the explicit step.
       static dealii::Tensor<1, 3>
       coefficient_at(const TimeIntegration::DistributedVector &vector,
-                     unsigned int                              first);
+                     const unsigned int                        first)
+      {
+        dealii::Tensor<1, 3> u;
+        for (unsigned int c = 0; c < 3; ++c)
+          u[c] = vector.local_element(first + c);
+        return u;
+      }
 
       /**
        * Gather the coefficients of group @p g of @p table from @p u into the
