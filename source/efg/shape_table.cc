@@ -5,9 +5,6 @@
 #include <deal.II/fe/fe_nothing.h>
 #include <deal.II/fe/fe_values.h>
 #include <deal.II/fe/mapping_q1.h>
-#if defined(__GLIBC__)
-#  include <malloc.h>
-#endif
 #include <meshfrac/efg/box_around.h>
 #include <meshfrac/efg/shape_table.h>
 
@@ -179,12 +176,6 @@ namespace meshfrac
                              }));
         }
       rebuild(recompute);
-#if defined(__GLIBC__)
-      // rebuild() builds the table anew beside the old one and frees the
-      // old: give the freed memory back to the system, so that a run's
-      // resident memory does not grow by a table per crack increment.
-      malloc_trim(0);
-#endif
       return std::count(recompute.begin(), recompute.end(), true);
     }
 
@@ -202,11 +193,20 @@ namespace meshfrac
       const double reach =
         search->enlargement() * particles.max_support_radius();
 
-      std::vector<unsigned int> new_group_particle_start = {0},
-                                new_group_particles;
-      std::vector<unsigned int>   new_entry_start = {0}, new_entry_local;
-      std::vector<double>         new_values;
-      std::vector<Tensor<1, dim>> new_gradients;
+      // Into the spare arrays (their capacity is the previous table's).
+      std::vector<unsigned int>   &new_group_particle_start =
+        spare.group_particle_start;
+      std::vector<unsigned int>   &new_group_particles = spare.group_particles;
+      std::vector<unsigned int>   &new_entry_start     = spare.entry_start;
+      std::vector<unsigned int>   &new_entry_local     = spare.entry_local;
+      std::vector<double>         &new_values          = spare.values;
+      std::vector<Tensor<1, dim>> &new_gradients       = spare.gradients;
+      new_group_particle_start.assign(1, 0);
+      new_group_particles.clear();
+      new_entry_start.assign(1, 0);
+      new_entry_local.clear();
+      new_values.clear();
+      new_gradients.clear();
       new_entry_start.reserve(points.size() + 1);
       new_values.reserve(values.size());
       new_gradients.reserve(gradients.size());

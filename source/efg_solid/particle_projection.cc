@@ -30,8 +30,9 @@ namespace meshfrac
       // ceil((n + 1) / 3) 3-component particle vectors carry the weighted
       // sums and the weight; ghost contributions go to the owners by
       // compress(add), the owners' results back by update_ghost_values().
-      const unsigned int             n_vectors = (n_components + 3) / 3;
-      std::vector<DistributedVector> sums(n_vectors);
+      // (The layout's reinit zeroes the vectors and keeps their memory.)
+      const unsigned int n_vectors = (n_components + 3) / 3;
+      sums.resize(n_vectors);
       for (DistributedVector &vector : sums)
         coefficients.initialize_vector(vector);
       const auto slot = [&](const unsigned int i,

@@ -22,6 +22,8 @@ namespace meshfrac
       , softening_delta(parameters.thermal_softening_delta)
       , softening_kappa(parameters.thermal_softening_kappa)
       , reference_temperature(parameters.reference_temperature)
+      , reference_softened_yield_stress(
+          softened_yield_stress_formula(reference_temperature))
     {
     }
 
@@ -29,6 +31,16 @@ namespace meshfrac
 
     double
     FlowStress::softened_yield_stress(const double temperature) const
+    {
+      return temperature == reference_temperature ?
+               reference_softened_yield_stress :
+               softened_yield_stress_formula(temperature);
+    }
+
+
+
+    double
+    FlowStress::softened_yield_stress_formula(const double temperature) const
     {
       const double dT       = temperature - reference_temperature;
       const double sigma0_T = yield_stress - yield_stress_quadratic * dT * dT;
@@ -43,8 +55,10 @@ namespace meshfrac
     double
     FlowStress::hardening_factor(const double equivalent_plastic_strain) const
     {
-      return std::pow(1 + equivalent_plastic_strain / reference_strain,
-                      hardening_exponent);
+      // pow(1, N) = 1 exactly: skip the call for the points whose plastic
+      // strain is below round-off of eps0 (most of them, most of the time).
+      const double base = 1 + equivalent_plastic_strain / reference_strain;
+      return base == 1 ? 1. : std::pow(base, hardening_exponent);
     }
 
 

@@ -6,16 +6,6 @@ namespace meshfrac
 {
   namespace Material
   {
-    namespace
-    {
-      /// Lower bound of E(T) as a fraction of E0 (see the class comment).
-      constexpr double minimum_modulus_fraction = 0.01;
-      /// Upper bound of nu(T).
-      constexpr double maximum_poissons_ratio = 0.49;
-    } // namespace
-
-
-
     ThermoelasticProperties::ThermoelasticProperties(
       const MaterialParameters &parameters)
       : youngs_modulus_0(parameters.youngs_modulus)
@@ -28,56 +18,9 @@ namespace meshfrac
       , thermal_expansion_slope(parameters.thermal_expansion_coefficient)
       , reference_temperature(parameters.reference_temperature)
       , reference_density(parameters.density)
+      , reference_shear_modulus(shear_modulus_formula(reference_temperature))
+      , reference_bulk_modulus(bulk_modulus_formula(reference_temperature))
     {
-    }
-
-
-
-    double
-    ThermoelasticProperties::youngs_modulus(const double temperature) const
-    {
-      const double dT = temperature - reference_temperature;
-      return std::max(youngs_modulus_0 - youngs_modulus_linear * dT -
-                        youngs_modulus_quadratic * dT * dT,
-                      minimum_modulus_fraction * youngs_modulus_0);
-    }
-
-
-
-    double
-    ThermoelasticProperties::poissons_ratio(const double temperature) const
-    {
-      return std::min(poissons_ratio_0 +
-                        poissons_ratio_slope *
-                          (temperature - reference_temperature),
-                      maximum_poissons_ratio);
-    }
-
-
-
-    double
-    ThermoelasticProperties::shear_modulus(const double temperature) const
-    {
-      return youngs_modulus(temperature) /
-             (2 * (1 + poissons_ratio(temperature)));
-    }
-
-
-
-    double
-    ThermoelasticProperties::bulk_modulus(const double temperature) const
-    {
-      return youngs_modulus(temperature) /
-             (3 * (1 - 2 * poissons_ratio(temperature)));
-    }
-
-
-
-    double
-    ThermoelasticProperties::thermal_expansion(const double temperature) const
-    {
-      return thermal_expansion_0 +
-             thermal_expansion_slope * (temperature - reference_temperature);
     }
 
 

@@ -7,11 +7,12 @@
  * loops for function multi-versioning: with GCC on x86-64 the compiler
  * emits a portable clone and one for x86-64-v4 (AVX-512: 32 vector
  * registers) and the loader picks the one the CPU runs, so the default
- * binary stays portable (doc/explicit.md section "Kernels").
+ * binary stays portable (doc/explicit.md, "Kernels").
  *
  * The library is compiled with -ffp-contract=off (CMakeLists.txt): no clone
  * fuses a multiply and an add, so every clone rounds as the portable one and
- * the results do not depend on the CPU (the benchmark checks it bitwise).
+ * the results do not depend on the CPU (benchmarks/kernel_clones/run.sh checks
+ * it bitwise).
  * The CMake option MESHFRAC_KERNEL_CLONES=OFF leaves the marker empty.
  */
 #if defined(MESHFRAC_WITH_KERNEL_CLONES) && defined(__GNUC__) && \

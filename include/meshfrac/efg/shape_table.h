@@ -33,7 +33,9 @@ namespace meshfrac
      *   solver gathers the group's particle data once), N and Grad N.
      *
      * update() rebuilds only the groups near new obstacles (cracks) and
-     * copies the others.
+     * copies the others, into spare arrays that are then swapped with the
+     * live ones (so the table's memory is held twice once a crack has
+     * grown, and an increment allocates nothing).
      */
     template <int dim>
     class ShapeTable
@@ -184,6 +186,22 @@ namespace meshfrac
       /// Close the geometry: group boxes for update().
       void
       finish_geometry();
+
+      /**
+       * The CSR arrays that rebuild() fills beside the live ones and then
+       * swaps with them: after the swap they hold the previous table, whose
+       * capacity the next rebuild reuses, so that a crack increment
+       * allocates (and page-faults) nothing.
+       */
+      struct SpareArrays
+      {
+        std::vector<unsigned int>           group_particle_start;
+        std::vector<unsigned int>           group_particles;
+        std::vector<unsigned int>           entry_start;
+        std::vector<unsigned int>           entry_local;
+        std::vector<double>                 values;
+        std::vector<dealii::Tensor<1, dim>> gradients;
+      } spare;
 
       std::vector<unsigned int>   key_to_group;
       const NeighbourSearch<dim> *search     = nullptr;

@@ -68,6 +68,9 @@ namespace meshfrac
       const EFG::ShapeTable<3>   &cells;
       const EFG::ParticleSet<3>  &particles;
       const ParticleCoefficients &coefficients;
+      /// The weighted sums of project(), kept between calls so that the
+      /// per-step projection of the fracture criterion allocates nothing.
+      mutable std::vector<TimeIntegration::DistributedVector> sums;
     };
   } // namespace EFGSolid
 } // namespace meshfrac

@@ -55,6 +55,13 @@ namespace meshfrac
       const double softening_delta;
       const double softening_kappa;
       const double reference_temperature;
+      /// softened_yield_stress() at T0 by its formula (bitwise what it gives
+      /// there; a point that has not heated is exactly at T0).
+      const double reference_softened_yield_stress;
+
+      /// softened_yield_stress() by its formula.
+      double
+      softened_yield_stress_formula(double temperature) const;
     };
   } // namespace Material
 } // namespace meshfrac

@@ -1,6 +1,7 @@
 #ifndef meshfrac_material_thermoelastic_properties_h
 #define meshfrac_material_thermoelastic_properties_h
 
+#include <algorithm>
 #include <meshfrac/material/material_parameters.h>
 
 namespace meshfrac
@@ -18,7 +19,8 @@ namespace meshfrac
      * The quadratic law for E reaches zero near dT = 820 K and nu reaches 0.5
      * far above melting; E is kept above 1% of E0 and nu below 0.49 there so
      * that a point that has lost its strength (see FlowStress) still has a
-     * well-posed elastic response.
+     * well-posed elastic response. The per-point functions are inline:
+     * the material update calls them at every point of every step.
      */
     class ThermoelasticProperties
     {
@@ -28,23 +30,49 @@ namespace meshfrac
 
       /// Young's modulus E(T) [Pa].
       double
-      youngs_modulus(double temperature) const;
+      youngs_modulus(const double temperature) const
+      {
+        const double dT = temperature - reference_temperature;
+        return std::max(youngs_modulus_0 - youngs_modulus_linear * dT -
+                          youngs_modulus_quadratic * dT * dT,
+                        minimum_modulus_fraction * youngs_modulus_0);
+      }
 
       /// Poisson's ratio nu(T).
       double
-      poissons_ratio(double temperature) const;
+      poissons_ratio(const double temperature) const
+      {
+        return std::min(poissons_ratio_0 +
+                          poissons_ratio_slope *
+                            (temperature - reference_temperature),
+                        maximum_poissons_ratio);
+      }
 
       /// Shear modulus G = E / (2 (1 + nu)) [Pa].
       double
-      shear_modulus(double temperature) const;
+      shear_modulus(const double temperature) const
+      {
+        return temperature == reference_temperature ?
+                 reference_shear_modulus :
+                 shear_modulus_formula(temperature);
+      }
 
       /// Bulk modulus K = E / (3 (1 - 2 nu)) [Pa].
       double
-      bulk_modulus(double temperature) const;
+      bulk_modulus(const double temperature) const
+      {
+        return temperature == reference_temperature ?
+                 reference_bulk_modulus :
+                 bulk_modulus_formula(temperature);
+      }
 
       /// Linear thermal expansion coefficient alpha(T) [1/K].
       double
-      thermal_expansion(double temperature) const;
+      thermal_expansion(const double temperature) const
+      {
+        return thermal_expansion_0 +
+               thermal_expansion_slope * (temperature - reference_temperature);
+      }
 
       /**
        * Dilatational wave speed c_d = sqrt((K + 4 G / 3) / rho0) [m/s], the
@@ -60,6 +88,27 @@ namespace meshfrac
       density() const;
 
     private:
+      /// G(T) by its formula.
+      double
+      shear_modulus_formula(const double temperature) const
+      {
+        return youngs_modulus(temperature) /
+               (2 * (1 + poissons_ratio(temperature)));
+      }
+
+      /// K(T) by its formula.
+      double
+      bulk_modulus_formula(const double temperature) const
+      {
+        return youngs_modulus(temperature) /
+               (3 * (1 - 2 * poissons_ratio(temperature)));
+      }
+
+      /// Lower bound of E(T) as a fraction of E0 (see the class comment).
+      static constexpr double minimum_modulus_fraction = 0.01;
+      /// Upper bound of nu(T).
+      static constexpr double maximum_poissons_ratio = 0.49;
+
       const double youngs_modulus_0;
       const double youngs_modulus_linear;
       const double youngs_modulus_quadratic;
@@ -69,6 +118,11 @@ namespace meshfrac
       const double thermal_expansion_slope;
       const double reference_temperature;
       const double reference_density;
+      /// G and K at T0 by their formulas (bitwise what they give there): the
+      /// material update asks at every point, and a point that has not
+      /// heated is exactly at T0.
+      const double reference_shear_modulus;
+      const double reference_bulk_modulus;
     };
   } // namespace Material
 } // namespace meshfrac
