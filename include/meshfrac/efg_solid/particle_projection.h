@@ -69,7 +69,8 @@ namespace meshfrac
       const EFG::ParticleSet<3>  &particles;
       const ParticleCoefficients &coefficients;
       /// The weighted sums of project(), kept between calls so that the
-      /// per-step projection of the fracture criterion allocates nothing.
+      /// per-step projection of the fracture criterion allocates no distributed
+      /// vectors (its point and result arrays are still allocated per call).
       mutable std::vector<TimeIntegration::DistributedVector> sums;
     };
   } // namespace EFGSolid
