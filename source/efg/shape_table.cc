@@ -193,24 +193,21 @@ namespace meshfrac
       const double reach =
         search->enlargement() * particles.max_support_radius();
 
-      // Into the spare arrays (their capacity is the previous table's).
-      std::vector<unsigned int>   &new_group_particle_start =
-        spare.group_particle_start;
+      // The recomputed groups' data, in group order, go to the spare
+      // arrays (per point: the entry counts in entry_start), then are
+      // spliced into the live arrays.
+      std::vector<unsigned int>   &new_entry_counts    = spare.entry_start;
+      std::vector<unsigned int>   &new_group_sizes     = spare.group_particle_start;
       std::vector<unsigned int>   &new_group_particles = spare.group_particles;
-      std::vector<unsigned int>   &new_entry_start     = spare.entry_start;
       std::vector<unsigned int>   &new_entry_local     = spare.entry_local;
       std::vector<double>         &new_values          = spare.values;
       std::vector<Tensor<1, dim>> &new_gradients       = spare.gradients;
-      new_group_particle_start.assign(1, 0);
+      new_entry_counts.clear();
+      new_group_sizes.clear();
       new_group_particles.clear();
-      new_entry_start.assign(1, 0);
       new_entry_local.clear();
       new_values.clear();
       new_gradients.clear();
-      new_entry_start.reserve(points.size() + 1);
-      new_values.reserve(values.size());
-      new_gradients.reserve(gradients.size());
-      new_entry_local.reserve(entry_local.size());
       status.resize(points.size());
       rcond.resize(points.size());
 
@@ -237,32 +234,7 @@ namespace meshfrac
       for (unsigned int g = 0; g < n_groups(); ++g)
         {
           if (!recompute[g])
-            {
-              // Copy the group's slice, shifting its offsets.
-              const unsigned int first = entry_start[group_point_start[g]];
-              for (unsigned int q = group_point_start[g];
-                   q < group_point_start[g + 1];
-                   ++q)
-                new_entry_start.push_back(new_entry_start.back() +
-                                          entry_start[q + 1] - entry_start[q]);
-              const unsigned int last = entry_start[group_point_start[g + 1]];
-              new_entry_local.insert(new_entry_local.end(),
-                                     entry_local.begin() + first,
-                                     entry_local.begin() + last);
-              new_values.insert(new_values.end(),
-                                values.begin() + first,
-                                values.begin() + last);
-              new_gradients.insert(new_gradients.end(),
-                                   gradients.begin() + first,
-                                   gradients.begin() + last);
-              new_group_particles.insert(new_group_particles.end(),
-                                         group_particles.begin() +
-                                           group_particle_start[g],
-                                         group_particles.begin() +
-                                           group_particle_start[g + 1]);
-              new_group_particle_start.push_back(new_group_particles.size());
-              continue;
-            }
+            continue;
 
           const unsigned int group_first_entry = new_values.size();
           group_entries.clear();
@@ -324,7 +296,7 @@ namespace meshfrac
               new_gradients.insert(new_gradients.end(),
                                    point_gradients.begin(),
                                    point_gradients.end());
-              new_entry_start.push_back(new_values.size());
+              new_entry_counts.push_back(visible.size());
             }
 
           group_union = group_entries;
@@ -342,16 +314,132 @@ namespace meshfrac
           new_group_particles.insert(new_group_particles.end(),
                                      group_union.begin(),
                                      group_union.end());
-          new_group_particle_start.push_back(new_group_particles.size());
+          new_group_sizes.push_back(group_union.size());
         }
 
-      group_particle_start.swap(new_group_particle_start);
-      group_particles.swap(new_group_particles);
-      entry_start.swap(new_entry_start);
-      entry_local.swap(new_entry_local);
-      values.swap(new_values);
-      gradients.swap(new_gradients);
+      splice(recompute);
       count();
+    }
+
+
+
+    namespace
+    {
+      /**
+       * Replace, in @p data, the segment [old_start[g], old_start[g+1]) of
+       * every group g flagged in @p replaced by the next piece of @p pieces
+       * (in group order), so that group g then starts at new_start[g];
+       * the other groups' segments move in place. Moves to the left go
+       * first, in ascending order, then those to the right in descending
+       * order: no move overwrites a segment that has still to move (the
+       * groups keep their order).
+       */
+      template <typename T>
+      void
+      splice_segments(std::vector<T>                  &data,
+                      const std::vector<unsigned int> &old_start,
+                      const std::vector<unsigned int> &new_start,
+                      const std::vector<bool>         &replaced,
+                      const std::vector<T>            &pieces)
+      {
+        const std::size_t n_groups = replaced.size();
+        const std::size_t old_size = data.size(), new_size = new_start.back();
+        if (new_size > data.capacity())
+          data.reserve(new_size + new_size / 16);
+        if (new_size > old_size)
+          data.resize(new_size);
+        for (std::size_t g = 0; g < n_groups; ++g)
+          if (!replaced[g] && new_start[g] < old_start[g])
+            std::copy(data.begin() + old_start[g],
+                      data.begin() + old_start[g + 1],
+                      data.begin() + new_start[g]);
+        for (std::size_t g = n_groups; g-- > 0;)
+          if (!replaced[g] && new_start[g] > old_start[g])
+            std::copy_backward(data.begin() + old_start[g],
+                               data.begin() + old_start[g + 1],
+                               data.begin() + new_start[g + 1]);
+        auto piece = pieces.begin();
+        for (std::size_t g = 0; g < n_groups; ++g)
+          if (replaced[g])
+            {
+              const std::size_t size = new_start[g + 1] - new_start[g];
+              std::copy(piece, piece + size, data.begin() + new_start[g]);
+              piece += size;
+            }
+        if (new_size < old_size)
+          data.resize(new_size);
+      }
+    } // namespace
+
+
+
+    template <int dim>
+    void
+    ShapeTable<dim>::splice(const std::vector<bool> &replaced)
+    {
+      // The old and new first entry and first group particle of each group
+      // (the old ones zero before the first computation).
+      const unsigned int         n = n_groups();
+      const bool                 first_time = entry_start.size() != points.size() + 1;
+      std::vector<unsigned int>  old_entry(n + 1, 0), new_entry(n + 1, 0),
+        old_particle(n + 1, 0), new_particle(n + 1, 0);
+      unsigned int piece_point = 0, piece_group = 0;
+      for (unsigned int g = 0; g < n; ++g)
+        {
+          if (!first_time)
+            {
+              old_entry[g + 1]    = entry_start[group_point_start[g + 1]];
+              old_particle[g + 1] = group_particle_start[g + 1];
+            }
+          unsigned int entries = old_entry[g + 1] - old_entry[g],
+                       particles = old_particle[g + 1] - old_particle[g];
+          if (replaced[g])
+            {
+              entries = 0;
+              for (unsigned int q = group_point_start[g];
+                   q < group_point_start[g + 1];
+                   ++q)
+                entries += spare.entry_start[piece_point++];
+              particles = spare.group_particle_start[piece_group++];
+            }
+          new_entry[g + 1]    = new_entry[g] + entries;
+          new_particle[g + 1] = new_particle[g] + particles;
+        }
+
+      splice_segments(entry_local, old_entry, new_entry, replaced, spare.entry_local);
+      splice_segments(values, old_entry, new_entry, replaced, spare.values);
+      splice_segments(gradients, old_entry, new_entry, replaced, spare.gradients);
+      splice_segments(group_particles,
+                      old_particle,
+                      new_particle,
+                      replaced,
+                      spare.group_particles);
+
+      // The per-point starts: shifted with their group, or counted anew.
+      if (first_time)
+        entry_start.assign(points.size() + 1, 0);
+      piece_point = 0;
+      for (unsigned int g = 0; g < n; ++g)
+        {
+          unsigned int start = new_entry[g];
+          for (unsigned int q = group_point_start[g];
+               q < group_point_start[g + 1];
+               ++q)
+            {
+              const unsigned int size = replaced[g] ?
+                                          spare.entry_start[piece_point++] :
+                                          entry_start[q + 1] - entry_start[q];
+              entry_start[q] = start;
+              start += size;
+            }
+        }
+      entry_start[points.size()] = new_entry[n];
+      group_particle_start       = new_particle;
+
+      // A whole table in the spare arrays (the first computation) is not
+      // kept; a crack increment's few groups are, for the next one.
+      if (spare.values.size() > values.size() / 8)
+        spare = SpareArrays();
     }
 
 

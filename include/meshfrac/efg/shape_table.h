@@ -33,9 +33,9 @@ namespace meshfrac
      *   solver gathers the group's particle data once), N and Grad N.
      *
      * update() rebuilds only the groups near new obstacles (cracks) and
-     * copies the others, into spare arrays that are then swapped with the
-     * live ones (so the table's memory is held twice once a crack has
-     * grown, and an increment allocates nothing).
+     * splices them into the live arrays in place: the other groups' data
+     * move within the arrays, so a crack increment neither copies the
+     * table into new memory nor holds it twice.
      */
     template <int dim>
     class ShapeTable
@@ -166,9 +166,14 @@ namespace meshfrac
       /** @} */
 
     private:
-      /// Compute the groups flagged in @p recompute, copy the others.
+      /// Compute the groups flagged in @p recompute, keep the others.
       void
       rebuild(const std::vector<bool> &recompute);
+
+      /// Put the spare arrays' groups into the live arrays at the groups
+      /// flagged in @p replaced, moving the others in place.
+      void
+      splice(const std::vector<bool> &replaced);
 
       /// Recount the report from status and rcond.
       void
@@ -188,10 +193,13 @@ namespace meshfrac
       finish_geometry();
 
       /**
-       * The CSR arrays that rebuild() fills beside the live ones and then
-       * swaps with them: after the swap they hold the previous table, whose
-       * capacity the next rebuild reuses, so that a crack increment
-       * allocates (and page-faults) nothing.
+       * What rebuild() computes for the recomputed groups, in group order,
+       * before splice() puts it into the live arrays: the per-entry arrays
+       * and group particles as in the table, and in entry_start the entry
+       * count of each recomputed point, in group_particle_start the
+       * particle count of each recomputed group. Kept between crack
+       * increments (they hold a few groups), so that an increment allocates
+       * nothing.
        */
       struct SpareArrays
       {
