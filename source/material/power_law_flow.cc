@@ -16,30 +16,59 @@ namespace meshfrac
 
 
 
+    PowerLawFlow::Step::Step(const PowerLawFlow &flow, const double time_step)
+      : flow(flow)
+      , has_length(time_step > 0)
+      , log_reference_increment(
+          has_length ? std::log(flow.reference_strain_rate * time_step) : 0.)
+    {
+    }
+
+
+
+    PowerLawFlow::Step
+    PowerLawFlow::step(const double time_step) const
+    {
+      return Step(*this, time_step);
+    }
+
+
+
     double
-    PowerLawFlow::plastic_strain_increment(
+    PowerLawFlow::Step::plastic_strain_increment(
       const double trial_stress,
       const double three_shear_modulus,
       const double equivalent_plastic_strain,
-      const double temperature,
-      const double time_step) const
+      const double temperature) const
     {
-      if (!(trial_stress > 0) || !(time_step > 0))
+      if (!(trial_stress > 0) || !has_length)
         return 0;
-      const double m        = rate_sensitivity_exponent;
+      const FlowStress &flow_stress = flow.flow_stress;
+      const double      m           = flow.rate_sensitivity_exponent;
       const double strength = flow_stress.softened_yield_stress(temperature);
-      const double log_reference_increment =
-        std::log(reference_strain_rate * time_step);
 
       // Two upper bounds of the root: the stress cannot become negative, and
       // since sigmabar <= sigmabar_tr and g >= g(epsbar_n), the flow is at
       // most the explicit (forward Euler) increment at the trial stress.
+      // Where the second, exp(log_rate_bound), is below half the first,
+      // sigmabar_tr / 3 G (at every point far from yield), the logarithm of
+      // the first cannot undercut it and is not needed.
       const double g_old =
         strength * flow_stress.hardening_factor(equivalent_plastic_strain);
-      const double log_upper =
-        std::min(log_reference_increment + m * std::log(trial_stress / g_old),
-                 std::log(trial_stress / three_shear_modulus));
-      const double upper = std::exp(log_upper);
+      const double log_rate_bound =
+        log_reference_increment + m * std::log(trial_stress / g_old);
+      const double rate_bound = std::exp(log_rate_bound);
+      double       log_upper = log_rate_bound, upper = rate_bound;
+      if (!(three_shear_modulus * rate_bound <= 0.5 * trial_stress))
+        {
+          const double log_stress_bound =
+            std::log(trial_stress / three_shear_modulus);
+          if (log_stress_bound < log_rate_bound)
+            {
+              log_upper = log_stress_bound;
+              upper     = std::exp(log_stress_bound);
+            }
+        }
       if (three_shear_modulus * upper <= 1e-12 * trial_stress)
         return upper;
 

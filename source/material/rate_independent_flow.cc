@@ -19,8 +19,7 @@ namespace meshfrac
       const double trial_stress,
       const double three_shear_modulus,
       const double equivalent_plastic_strain,
-      const double temperature,
-      const double /*time_step*/) const
+      const double temperature) const
     {
       const double strength = flow_stress.softened_yield_stress(temperature);
       if (trial_stress <=

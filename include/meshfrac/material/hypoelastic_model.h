@@ -16,13 +16,19 @@ namespace meshfrac
       /// Take (nothing) from @p parameters.
       explicit NoPlasticFlow(const MaterialParameters &parameters);
 
+      /// The flow rule of a step of any length: this one.
+      const NoPlasticFlow &
+      step(double /*time_step*/) const
+      {
+        return *this;
+      }
+
       /// Zero.
       double
       plastic_strain_increment(double trial_stress,
                                double three_shear_modulus,
                                double equivalent_plastic_strain,
-                               double temperature,
-                               double time_step) const;
+                               double temperature) const;
     };
 
 
@@ -41,7 +47,9 @@ namespace meshfrac
      *    is the objective integration of the Jaumann rate).
      * 2. The elastic trial stress adds C(T_n) : Delta eps; the flow rule
      *    (template argument @p Flow: NoPlasticFlow, RateIndependentFlow or
-     *    PowerLawFlow) returns Delta epsbar for the trial equivalent stress,
+     *    PowerLawFlow; Flow::step(dt) is the rule of one step, with the
+     *    constants that depend on dt computed once per call) returns Delta
+     *    epsbar for the trial equivalent stress,
      *    and the deviator is scaled back radially, sigmabar_{n+1} =
      *    sigmabar_tr - 3 G Delta epsbar.
      * 3. The plastic work sigmabar_{n+1} Delta epsbar (per unit reference

@@ -12,14 +12,16 @@ namespace meshfrac
      * The kinematics of one step from F_n to F_{n+1} for an objective
      * integration of a Jaumann-rate law: the strain increment D dt and the
      * incremental rotation that carries the old stress to the new
-     * configuration.
+     * configuration. @p Number is double, or Lanes for several points at
+     * once.
      */
+    template <typename Number = double>
     struct IncrementalKinematics
     {
       /// Delta eps = sym(Delta L), the rate of deformation times dt.
-      dealii::SymmetricTensor<2, 3> strain_increment;
+      dealii::SymmetricTensor<2, 3, Number> strain_increment;
       /// The incremental rotation R (orthogonal to round-off).
-      dealii::Tensor<2, 3> rotation;
+      dealii::Tensor<2, 3, Number> rotation;
     };
 
 
@@ -47,28 +49,33 @@ namespace meshfrac
      * increment). It is incrementally objective: for a rigid increment
      * F_{n+1} = Q F_n, sym(Delta L) = 0 and R = Q exactly (to round-off), so
      * a rigid rotation of any size leaves the stress invariants unchanged.
+     *
+     * Always inlined: in a function compiled for a wider instruction set
+     * (MESHFRAC_KERNEL_CLONES) it is compiled for that set, too.
      */
-    inline IncrementalKinematics
-    hughes_winget_increment(const dealii::Tensor<2, 3> &old_deformation,
-                            const dealii::Tensor<2, 3> &new_deformation)
+    template <typename Number>
+    inline DEAL_II_ALWAYS_INLINE IncrementalKinematics<Number>
+                                 hughes_winget_increment(
+      const dealii::Tensor<2, 3, Number> &old_deformation,
+      const dealii::Tensor<2, 3, Number> &new_deformation)
     {
-      const dealii::Tensor<2, 3> increment =
+      using Tensor = dealii::Tensor<2, 3, Number>;
+      const Tensor increment =
         (new_deformation - old_deformation) *
         dealii::invert(0.5 * (old_deformation + new_deformation));
       // The Cayley transform of a skew A with axial vector a has the
       // closed form (I - A)^{-1} (I + A) = I + 2 / (1 + |a|^2) (A + A^2).
-      const dealii::Tensor<2, 3> quarter_spin =
+      const Tensor quarter_spin =
         0.125 * (increment - dealii::transpose(increment));
-      const dealii::Tensor<2, 3> identity(dealii::unit_symmetric_tensor<3>());
-      const dealii::Tensor<2, 3> square = quarter_spin * quarter_spin;
+      const Tensor identity(dealii::unit_symmetric_tensor<3, Number>());
+      const Tensor square = quarter_spin * quarter_spin;
       // |a|^2 = -tr(A^2) / 2 for A = quarter_spin.
-      const double               a2 = -0.5 * dealii::trace(square);
-      const dealii::Tensor<2, 3> half_rotation =
+      const Number a2 = -0.5 * dealii::trace(square);
+      const Tensor half_rotation =
         identity + (2 / (1 + a2)) * (quarter_spin + square);
-      return {dealii::symmetrize(
-                half_rotation *
-                dealii::Tensor<2, 3>(dealii::symmetrize(increment)) *
-                dealii::transpose(half_rotation)),
+      return {dealii::symmetrize(half_rotation *
+                                 Tensor(dealii::symmetrize(increment)) *
+                                 dealii::transpose(half_rotation)),
               identity + (2 / (1 + 4 * a2)) * (2 * quarter_spin + 4 * square)};
     }
   } // namespace Material

@@ -49,12 +49,22 @@ namespace meshfrac
 
     /**
      * The von Mises equivalent stress sqrt(3/2 s : s) of @p stress, s its
-     * deviator.
+     * deviator. @p Number is double, or Lanes for several points at once;
+     * s : s is summed in the order of SymmetricTensor::norm().
      */
-    inline double
-    von_mises_stress(const dealii::SymmetricTensor<2, 3> &stress)
+    template <typename Number>
+    inline Number
+    von_mises_stress(const dealii::SymmetricTensor<2, 3, Number> &stress)
     {
-      return std::sqrt(1.5) * dealii::deviator(stress).norm();
+      using std::sqrt;
+      const dealii::SymmetricTensor<2, 3, Number> s = dealii::deviator(stress);
+      const auto square = [&s](const unsigned int i) {
+        const Number entry = s.access_raw_entry(i);
+        return entry * entry;
+      };
+      return std::sqrt(1.5) *
+             sqrt(square(0) + square(1) + square(2) + 2. * square(3) +
+                  2. * square(4) + 2. * square(5));
     }
   } // namespace Material
 } // namespace meshfrac

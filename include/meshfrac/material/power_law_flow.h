@@ -34,17 +34,38 @@ namespace meshfrac
       explicit PowerLawFlow(const MaterialParameters &parameters);
 
       /**
-       * The increment Delta epsbar of the step @p time_step from the trial
-       * equivalent (Kirchhoff) stress @p trial_stress; @p three_shear_modulus
-       * is 3 G, @p equivalent_plastic_strain epsbar_n and @p temperature the
-       * temperature of the step.
+       * The flow rule of one step of length dt: the law with ln(epsdot0 dt)
+       * computed once for all the points of the step.
        */
-      double
-      plastic_strain_increment(double trial_stress,
-                               double three_shear_modulus,
-                               double equivalent_plastic_strain,
-                               double temperature,
-                               double time_step) const;
+      class Step
+      {
+      public:
+        /// The step @p time_step of the law @p flow.
+        Step(const PowerLawFlow &flow, double time_step);
+
+        /**
+         * The increment Delta epsbar of the step from the trial equivalent
+         * (Kirchhoff) stress @p trial_stress; @p three_shear_modulus is 3 G,
+         * @p equivalent_plastic_strain epsbar_n and @p temperature the
+         * temperature of the step.
+         */
+        double
+        plastic_strain_increment(double trial_stress,
+                                 double three_shear_modulus,
+                                 double equivalent_plastic_strain,
+                                 double temperature) const;
+
+      private:
+        const PowerLawFlow &flow;
+        /// Whether dt > 0 (no flow in a step of zero length).
+        const bool has_length;
+        /// ln(epsdot0 dt).
+        const double log_reference_increment;
+      };
+
+      /// The flow rule of the step @p time_step.
+      Step
+      step(double time_step) const;
 
       /// The flow stress g.
       const FlowStress flow_stress;

@@ -18,6 +18,14 @@ namespace meshfrac
       /// Take the constants from @p parameters.
       explicit RateIndependentFlow(const MaterialParameters &parameters);
 
+      /// The flow rule of a step of any length: this one (the time step
+      /// does not matter).
+      const RateIndependentFlow &
+      step(double /*time_step*/) const
+      {
+        return *this;
+      }
+
       /**
        * The increment Delta epsbar of the radial return: zero if the trial
        * equivalent stress @p trial_stress does not exceed g(epsbar_n, T),
@@ -30,15 +38,13 @@ namespace meshfrac
        * converges monotonically.
        *
        * @p three_shear_modulus is 3 G, @p equivalent_plastic_strain epsbar_n,
-       * @p temperature the temperature of the step; the time step does not
-       * matter.
+       * @p temperature the temperature of the step.
        */
       double
       plastic_strain_increment(double trial_stress,
                                double three_shear_modulus,
                                double equivalent_plastic_strain,
-                               double temperature,
-                               double time_step) const;
+                               double temperature) const;
 
       /// The flow stress g.
       const FlowStress flow_stress;
