@@ -78,6 +78,21 @@ namespace meshfrac
       /// smoothed stress is not computed (see may_meet_criterion()).
       constexpr double smoothing_margin = 0.8;
 
+      /// An upper bound of the largest principal value of @p sigma without
+      /// an eigenvalue solve: sigma_1 <= tr(sigma) / 3 + sqrt(2/3)
+      /// |dev(sigma)| (equality for two equal smaller eigenvalues).
+      double
+      principal_stress_bound(const SymmetricTensor<2, 3> &sigma)
+      {
+        return trace(sigma) / 3 + std::sqrt(2. / 3.) * deviator(sigma).norm();
+      }
+
+      /// Below this criterion ratio of principal_stress_bound() no point
+      /// can meet the criterion: 1 less the rounding of the bound and of the
+      /// eigenvalue solve (a few ulps; the bound is exact for uniaxial
+      /// stress).
+      constexpr double bound_ratio_margin = 1 - 1e-10;
+
       /// Doubles per candidate record of the gather: criterion over
       /// critical value, centre, normal, radius, tributary area, rank, local
       /// point, may it start a crack.
@@ -402,20 +417,14 @@ namespace meshfrac
       // smoothing_margin times it; the raw one cannot while the bound below
       // stays below it; nor can the plastic strain while it stays below its
       // critical value: skip the projection then. This check runs every
-      // step, so it uses the cheap upper bound
-      // sigma_1 <= tr(sigma) / 3 + sqrt(2/3) |dev(sigma)| instead of an
-      // eigenvalue solve per point.
+      // step, so it uses the cheap upper bound principal_stress_bound()
+      // instead of an eigenvalue solve per point.
       double largest = 0;
       for (unsigned int q = 0; q < body.n_local_points(); ++q)
         if (body.is_active(q))
           {
-            double bound = 0;
-            if (reads_stress)
-              {
-                const SymmetricTensor<2, 3> sigma = body.cauchy_stress(q);
-                bound                             = trace(sigma) / 3 +
-                        std::sqrt(2. / 3.) * deviator(sigma).norm();
-              }
+            const double bound =
+              reads_stress ? principal_stress_bound(body.cauchy_stress(q)) : 0;
             bool may_nucleate;
             largest =
               std::max(largest, criterion_ratio(q, bound, may_nucleate));
@@ -440,11 +449,21 @@ namespace meshfrac
       for (unsigned int q = 0; q < body.n_local_points(); ++q)
         if (body.is_active(q))
           {
-            const double principal_stress =
-              !reads_stress        ? 0 :
-              at_quadrature_points ? eigenvalues(body.cauchy_stress(q))[0] :
-                                     eigenvalues(stress[q])[0];
-            bool         may_nucleate;
+            // The criterion ratio grows with the stress: where even the
+            // bound of sigma_1 stays below the critical value (most points),
+            // sigma_1 does, and the eigenvalue solve is skipped.
+            double principal_stress = 0;
+            bool   may_nucleate;
+            if (reads_stress)
+              {
+                const SymmetricTensor<2, 3> sigma =
+                  at_quadrature_points ? body.cauchy_stress(q) : stress[q];
+                if (criterion_ratio(q,
+                                    principal_stress_bound(sigma),
+                                    may_nucleate) < bound_ratio_margin)
+                  continue;
+                principal_stress = eigenvalues(sigma)[0];
+              }
             const double ratio =
               criterion_ratio(q, principal_stress, may_nucleate);
             const Point<3> &x = body.reference_point(q);
