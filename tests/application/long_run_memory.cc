@@ -4,14 +4,13 @@
 // fracture at 2 sigma0) with the crack-tip model, shortened to 40 mm on 3 mm
 // cells (1755 particles). The crack grows by about a hundred facets and
 // thousands of broken bonds, each increment rebuilding the shape tables near
-// it (ShapeTable::update() builds the table anew in spare arrays beside the
-// live ones and swaps them: the spare then holds the previous table, whose
-// memory the next increment reuses). The resident memory at the end of the time loop must stay within
+// it (ShapeTable::update() recomputes the groups the crack cut and splices
+// them into the live arrays in place, into a reserve of 1/16 of the table).
+// The resident memory at the end of the time loop must stay within
 // 5% of its level after the set-up (memory_growth in summary.json: end over
 // start, minus one). The shape tables are about 15 MB, 7% of the 227 MB at
 // the start, and each increment rebuilds part of them: a leak of a twentieth
-// of a table per increment would add 30%. Measured: 2.5% (the spare arrays:
-// at most one table's worth, not one per increment). Checks:
+// of a table per increment would add 30%. Measured: 1.2%. Checks:
 // the run is the long one (2000 steps or more) with a growing crack (more
 // than 50 facets, more than 1000 broken bonds), and memory_growth < 0.05.
 // The run also writes a checkpoint every 3 s of wall clock (Output/
