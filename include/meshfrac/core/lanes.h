@@ -6,19 +6,6 @@
 
 namespace meshfrac
 {
-  /**
-   * @p width doubles operated on lane by lane: a number type for deal.II's
-   * Tensor and SymmetricTensor (Tensor<2, 3, Lanes<8>> holds eight points'
-   * tensors) so that one per-point formula written in deal.II's tensor
-   * algebra runs on several points at once (doc/explicit.md, "Kernels").
-   *
-   * Every operation is the IEEE operation of double in each lane (GCC's
-   * vector extension; no fused multiply-add, as the library is compiled
-   * with -ffp-contract=off): a formula evaluated on Lanes gives in each lane
-   * bitwise what it gives on double. In a function compiled for AVX-512
-   * (MESHFRAC_KERNEL_CLONES) Lanes<8> is one register; elsewhere the
-   * compiler splits it into narrower instructions.
-   */
   namespace internal
   {
     /// The GCC vector of @p width doubles (vector_size cannot depend on a
@@ -50,6 +37,20 @@ namespace meshfrac
 
 
 
+  /**
+   * @p width doubles operated on lane by lane: a number type for deal.II's
+   * Tensor and SymmetricTensor (Tensor<2, 3, Lanes<8>> holds eight points'
+   * tensors) so that one per-point formula written in deal.II's tensor
+   * algebra runs on several points at once (doc/explicit.md, "Kernels").
+   *
+   * Every operation is the IEEE operation of double in each lane (GCC's
+   * vector extension; no fused multiply-add, as the library is compiled
+   * with -ffp-contract=off): a formula evaluated on Lanes gives in each lane
+   * bitwise what it gives on double. In a function compiled for AVX-512
+   * (MESHFRAC_KERNEL_CLONES) Lanes<8> is one register; elsewhere the
+   * compiler splits it into narrower instructions. @p width is 2, 4 or 8
+   * (GCC and Clang).
+   */
   template <unsigned int width>
   struct Lanes
   {
