@@ -194,14 +194,13 @@ namespace meshfrac
         search->enlargement() * particles.max_support_radius();
 
       // The recomputed groups' data, in group order, go to the spare
-      // arrays (per point: the entry counts in entry_start), then are
-      // spliced into the live arrays.
-      std::vector<unsigned int>   &new_entry_counts    = spare.entry_start;
-      std::vector<unsigned int>   &new_group_sizes     = spare.group_particle_start;
-      std::vector<unsigned int>   &new_group_particles = spare.group_particles;
-      std::vector<unsigned int>   &new_entry_local     = spare.entry_local;
-      std::vector<double>         &new_values          = spare.values;
-      std::vector<Tensor<1, dim>> &new_gradients       = spare.gradients;
+      // arrays, then are spliced into the live arrays.
+      std::vector<unsigned int> &new_entry_counts = spare.point_entry_counts;
+      std::vector<unsigned int> &new_group_sizes  = spare.group_particle_counts;
+      std::vector<unsigned int> &new_group_particles = spare.group_particles;
+      std::vector<unsigned int> &new_entry_local     = spare.entry_local;
+      std::vector<double>       &new_values          = spare.values;
+      std::vector<Tensor<1, dim>> &new_gradients     = spare.gradients;
       new_entry_counts.clear();
       new_group_sizes.clear();
       new_group_particles.clear();
@@ -379,9 +378,9 @@ namespace meshfrac
     {
       // The old and new first entry and first group particle of each group
       // (the old ones zero before the first computation).
-      const unsigned int         n = n_groups();
-      const bool                 first_time = entry_start.size() != points.size() + 1;
-      std::vector<unsigned int>  old_entry(n + 1, 0), new_entry(n + 1, 0),
+      const unsigned int n          = n_groups();
+      const bool         first_time = entry_start.size() != points.size() + 1;
+      std::vector<unsigned int> old_entry(n + 1, 0), new_entry(n + 1, 0),
         old_particle(n + 1, 0), new_particle(n + 1, 0);
       unsigned int piece_point = 0, piece_group = 0;
       for (unsigned int g = 0; g < n; ++g)
@@ -391,7 +390,7 @@ namespace meshfrac
               old_entry[g + 1]    = entry_start[group_point_start[g + 1]];
               old_particle[g + 1] = group_particle_start[g + 1];
             }
-          unsigned int entries = old_entry[g + 1] - old_entry[g],
+          unsigned int entries   = old_entry[g + 1] - old_entry[g],
                        particles = old_particle[g + 1] - old_particle[g];
           if (replaced[g])
             {
@@ -399,16 +398,18 @@ namespace meshfrac
               for (unsigned int q = group_point_start[g];
                    q < group_point_start[g + 1];
                    ++q)
-                entries += spare.entry_start[piece_point++];
-              particles = spare.group_particle_start[piece_group++];
+                entries += spare.point_entry_counts[piece_point++];
+              particles = spare.group_particle_counts[piece_group++];
             }
           new_entry[g + 1]    = new_entry[g] + entries;
           new_particle[g + 1] = new_particle[g] + particles;
         }
 
-      splice_segments(entry_local, old_entry, new_entry, replaced, spare.entry_local);
+      splice_segments(
+        entry_local, old_entry, new_entry, replaced, spare.entry_local);
       splice_segments(values, old_entry, new_entry, replaced, spare.values);
-      splice_segments(gradients, old_entry, new_entry, replaced, spare.gradients);
+      splice_segments(
+        gradients, old_entry, new_entry, replaced, spare.gradients);
       splice_segments(group_particles,
                       old_particle,
                       new_particle,
@@ -426,9 +427,9 @@ namespace meshfrac
                q < group_point_start[g + 1];
                ++q)
             {
-              const unsigned int size = replaced[g] ?
-                                          spare.entry_start[piece_point++] :
-                                          entry_start[q + 1] - entry_start[q];
+              const unsigned int size =
+                replaced[g] ? spare.point_entry_counts[piece_point++] :
+                              entry_start[q + 1] - entry_start[q];
               entry_start[q] = start;
               start += size;
             }

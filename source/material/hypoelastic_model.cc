@@ -116,10 +116,10 @@ namespace meshfrac
             for (unsigned int k = 0; k < 6; ++k)
               old_stress.access_raw_entry(k).set(
                 lane, state.kirchhoff_stress.access_raw_entry(k));
-            trial.shear_modulus.set(
-              lane, elasticity.shear_modulus(state.temperature));
-            trial.bulk_modulus.set(lane,
-                                   elasticity.bulk_modulus(state.temperature));
+            const ThermoelasticProperties::Moduli moduli =
+              elasticity.moduli(state.temperature);
+            trial.shear_modulus.set(lane, moduli.shear);
+            trial.bulk_modulus.set(lane, moduli.bulk);
           }
         trial.new_deformation = load(new_deformation, n_points);
         const IncrementalKinematics<Chunk> step =
@@ -259,9 +259,9 @@ namespace meshfrac
       const dealii::SymmetricTensor<2, 3> &tau = state.kirchhoff_stress;
       const dealii::SymmetricTensor<2, 3>  s    = dealii::deviator(tau);
       const double                         mean = dealii::trace(tau) / 3;
-      return s * s /
-               (4 * elasticity.shear_modulus(state.temperature)) +
-             mean * mean / (2 * elasticity.bulk_modulus(state.temperature));
+      const ThermoelasticProperties::Moduli moduli =
+        elasticity.moduli(state.temperature);
+      return s * s / (4 * moduli.shear) + mean * mean / (2 * moduli.bulk);
     }
 
 

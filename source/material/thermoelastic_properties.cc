@@ -18,8 +18,7 @@ namespace meshfrac
       , thermal_expansion_slope(parameters.thermal_expansion_coefficient)
       , reference_temperature(parameters.reference_temperature)
       , reference_density(parameters.density)
-      , reference_shear_modulus(shear_modulus_formula(reference_temperature))
-      , reference_bulk_modulus(bulk_modulus_formula(reference_temperature))
+      , reference_moduli(moduli_formula(reference_temperature))
     {
     }
 
@@ -29,9 +28,9 @@ namespace meshfrac
     ThermoelasticProperties::dilatational_wave_speed(
       const double temperature) const
     {
-      return std::sqrt(
-        (bulk_modulus(temperature) + 4. / 3. * shear_modulus(temperature)) /
-        reference_density);
+      const Moduli at_temperature = moduli(temperature);
+      return std::sqrt((at_temperature.bulk + 4. / 3. * at_temperature.shear) /
+                       reference_density);
     }
 
 

@@ -127,113 +127,46 @@ namespace meshfrac
       lanes /= other.lanes;
       return *this;
     }
+
+    /// Lane-wise arithmetic. Friends found through their Lanes argument,
+    /// not templates: a double on either side converts to every lane that
+    /// value.
+    friend Lanes
+    operator+(const Lanes &a, const Lanes &b)
+    {
+      return Lanes(a.lanes + b.lanes);
+    }
+
+    /// @copydoc operator+(const Lanes &, const Lanes &)
+    friend Lanes
+    operator-(const Lanes &a, const Lanes &b)
+    {
+      return Lanes(a.lanes - b.lanes);
+    }
+
+    /// @copydoc operator+(const Lanes &, const Lanes &)
+    friend Lanes
+    operator*(const Lanes &a, const Lanes &b)
+    {
+      return Lanes(a.lanes * b.lanes);
+    }
+
+    /// @copydoc operator+(const Lanes &, const Lanes &)
+    friend Lanes
+    operator/(const Lanes &a, const Lanes &b)
+    {
+      return Lanes(a.lanes / b.lanes);
+    }
+
+    /// Lane-wise negation.
+    friend Lanes
+    operator-(const Lanes &a)
+    {
+      return Lanes(-a.lanes);
+    }
   };
 
 
-
-  /// Lane-wise arithmetic (a double is every lane that value).
-  template <unsigned int width>
-  inline Lanes<width>
-  operator+(const Lanes<width> &a, const Lanes<width> &b)
-  {
-    return Lanes<width>(a.lanes + b.lanes);
-  }
-
-  /// @copydoc operator+(const Lanes<width> &, const Lanes<width> &)
-  template <unsigned int width>
-  inline Lanes<width>
-  operator-(const Lanes<width> &a, const Lanes<width> &b)
-  {
-    return Lanes<width>(a.lanes - b.lanes);
-  }
-
-  /// @copydoc operator+(const Lanes<width> &, const Lanes<width> &)
-  template <unsigned int width>
-  inline Lanes<width>
-  operator*(const Lanes<width> &a, const Lanes<width> &b)
-  {
-    return Lanes<width>(a.lanes * b.lanes);
-  }
-
-  /// @copydoc operator+(const Lanes<width> &, const Lanes<width> &)
-  template <unsigned int width>
-  inline Lanes<width>
-  operator/(const Lanes<width> &a, const Lanes<width> &b)
-  {
-    return Lanes<width>(a.lanes / b.lanes);
-  }
-
-  /// @copydoc operator+(const Lanes<width> &, const Lanes<width> &)
-  template <unsigned int width>
-  inline Lanes<width>
-  operator+(const double a, const Lanes<width> &b)
-  {
-    return Lanes<width>(a) + b;
-  }
-
-  /// @copydoc operator+(const Lanes<width> &, const Lanes<width> &)
-  template <unsigned int width>
-  inline Lanes<width>
-  operator+(const Lanes<width> &a, const double b)
-  {
-    return a + Lanes<width>(b);
-  }
-
-  /// @copydoc operator+(const Lanes<width> &, const Lanes<width> &)
-  template <unsigned int width>
-  inline Lanes<width>
-  operator-(const double a, const Lanes<width> &b)
-  {
-    return Lanes<width>(a) - b;
-  }
-
-  /// @copydoc operator+(const Lanes<width> &, const Lanes<width> &)
-  template <unsigned int width>
-  inline Lanes<width>
-  operator-(const Lanes<width> &a, const double b)
-  {
-    return a - Lanes<width>(b);
-  }
-
-  /// @copydoc operator+(const Lanes<width> &, const Lanes<width> &)
-  template <unsigned int width>
-  inline Lanes<width>
-  operator*(const double a, const Lanes<width> &b)
-  {
-    return Lanes<width>(a) * b;
-  }
-
-  /// @copydoc operator+(const Lanes<width> &, const Lanes<width> &)
-  template <unsigned int width>
-  inline Lanes<width>
-  operator*(const Lanes<width> &a, const double b)
-  {
-    return a * Lanes<width>(b);
-  }
-
-  /// @copydoc operator+(const Lanes<width> &, const Lanes<width> &)
-  template <unsigned int width>
-  inline Lanes<width>
-  operator/(const double a, const Lanes<width> &b)
-  {
-    return Lanes<width>(a) / b;
-  }
-
-  /// @copydoc operator+(const Lanes<width> &, const Lanes<width> &)
-  template <unsigned int width>
-  inline Lanes<width>
-  operator/(const Lanes<width> &a, const double b)
-  {
-    return a / Lanes<width>(b);
-  }
-
-  /// @copydoc operator+(const Lanes<width> &, const Lanes<width> &)
-  template <unsigned int width>
-  inline Lanes<width>
-  operator-(const Lanes<width> &a)
-  {
-    return Lanes<width>(-a.lanes);
-  }
 
   /// The square root of each lane (correctly rounded, as std::sqrt).
   template <unsigned int width>

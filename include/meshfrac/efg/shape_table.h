@@ -195,17 +195,17 @@ namespace meshfrac
       /**
        * What rebuild() computes for the recomputed groups, in group order,
        * before splice() puts it into the live arrays: the per-entry arrays
-       * and group particles as in the table, and in entry_start the entry
-       * count of each recomputed point, in group_particle_start the
-       * particle count of each recomputed group. Kept between crack
-       * increments (they hold a few groups), so that an increment allocates
-       * nothing.
+       * and group particles as in the table, and the counts from which
+       * splice() derives the starts. Kept between crack increments (they
+       * hold a few groups), so that an increment allocates nothing.
        */
       struct SpareArrays
       {
-        std::vector<unsigned int>           group_particle_start;
-        std::vector<unsigned int>           group_particles;
-        std::vector<unsigned int>           entry_start;
+        /// The particle count of each recomputed group.
+        std::vector<unsigned int> group_particle_counts;
+        std::vector<unsigned int> group_particles;
+        /// The entry count of each point of the recomputed groups.
+        std::vector<unsigned int>           point_entry_counts;
         std::vector<unsigned int>           entry_local;
         std::vector<double>                 values;
         std::vector<dealii::Tensor<1, dim>> gradients;

@@ -48,22 +48,40 @@ namespace meshfrac
                         maximum_poissons_ratio);
       }
 
-      /// Shear modulus G = E / (2 (1 + nu)) [Pa].
+      /// The shear and bulk moduli at one temperature.
+      struct Moduli
+      {
+        /// G [Pa].
+        double shear;
+        /// K [Pa].
+        double bulk;
+      };
+
+      /**
+       * G = E / (2 (1 + nu)) and K = E / (3 (1 - 2 nu)) at @p temperature.
+       * At T0 their values are computed once: the material update asks at
+       * every point, and a point that has not heated is exactly at T0.
+       */
+      Moduli
+      moduli(const double temperature) const
+      {
+        return temperature == reference_temperature ?
+                 reference_moduli :
+                 moduli_formula(temperature);
+      }
+
+      /// Shear modulus G [Pa] (see moduli()).
       double
       shear_modulus(const double temperature) const
       {
-        return temperature == reference_temperature ?
-                 reference_shear_modulus :
-                 shear_modulus_formula(temperature);
+        return moduli(temperature).shear;
       }
 
-      /// Bulk modulus K = E / (3 (1 - 2 nu)) [Pa].
+      /// Bulk modulus K [Pa] (see moduli()).
       double
       bulk_modulus(const double temperature) const
       {
-        return temperature == reference_temperature ?
-                 reference_bulk_modulus :
-                 bulk_modulus_formula(temperature);
+        return moduli(temperature).bulk;
       }
 
       /// Linear thermal expansion coefficient alpha(T) [1/K].
@@ -88,20 +106,13 @@ namespace meshfrac
       density() const;
 
     private:
-      /// G(T) by its formula.
-      double
-      shear_modulus_formula(const double temperature) const
+      /// moduli() by its formulas.
+      Moduli
+      moduli_formula(const double temperature) const
       {
-        return youngs_modulus(temperature) /
-               (2 * (1 + poissons_ratio(temperature)));
-      }
-
-      /// K(T) by its formula.
-      double
-      bulk_modulus_formula(const double temperature) const
-      {
-        return youngs_modulus(temperature) /
-               (3 * (1 - 2 * poissons_ratio(temperature)));
+        const double E  = youngs_modulus(temperature);
+        const double nu = poissons_ratio(temperature);
+        return {E / (2 * (1 + nu)), E / (3 * (1 - 2 * nu))};
       }
 
       /// Lower bound of E(T) as a fraction of E0 (see the class comment).
@@ -118,11 +129,8 @@ namespace meshfrac
       const double thermal_expansion_slope;
       const double reference_temperature;
       const double reference_density;
-      /// G and K at T0 by their formulas (bitwise what they give there): the
-      /// material update asks at every point, and a point that has not
-      /// heated is exactly at T0.
-      const double reference_shear_modulus;
-      const double reference_bulk_modulus;
+      /// moduli_formula() at T0 (bitwise what it gives there).
+      const Moduli reference_moduli;
     };
   } // namespace Material
 } // namespace meshfrac
