@@ -13,7 +13,7 @@ namespace meshfrac
     usage(const ProgramDescription &program)
     {
       return "usage: " + program.name + " FILE.prm | " +
-             (program.resume ? "--resume OUTPUT_DIR | " : "") +
+             (program.resume ? "--resume OUTPUT_DIR [--end-time T] | " : "") +
              "--print-parameters | --help";
     }
 
@@ -44,12 +44,19 @@ namespace meshfrac
         dealii::ParameterHandler prm;
         program.declare_parameters(prm);
 
-        if (program.resume && arguments.size() == 2 &&
-            arguments[0] == "--resume")
+        if (program.resume && !arguments.empty() && arguments[0] == "--resume")
           {
-            const std::string &directory = arguments[1];
-            parse_parameter_file(prm, directory + "/parameters.prm");
-            program.resume(prm, directory);
+            require_input((arguments.size() == 2 ||
+                           (arguments.size() == 4 &&
+                            arguments[2] == "--end-time")),
+                          "--resume takes an output directory and optionally "
+                          "--end-time T; " +
+                            usage(program));
+            const ResumeRequest request{arguments[1],
+                                        arguments.size() == 4 ? arguments[3] :
+                                                                ""};
+            parse_parameter_file(prm, request.directory + "/parameters.prm");
+            program.resume(prm, request);
             return 0;
           }
         if (arguments.size() != 1)

@@ -1,3 +1,4 @@
+#include <cmath>
 #include <deal.II/base/conditional_ostream.h>
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/timer.h>
@@ -27,10 +28,10 @@ namespace meshfrac
 {
   Simulation::Simulation(const dealii::ParameterHandler &prm,
                          const Parameters               &parameters,
-                         const bool                      resume)
+                         const Start                     start)
     : prm(prm)
     , parameters(parameters)
-    , resume(resume)
+    , start(start)
   {
   }
 
@@ -57,13 +58,36 @@ namespace meshfrac
 
   void
   Simulation::resume_from_parameters(dealii::ParameterHandler &prm,
-                                     const std::string        &directory)
+                                     const ResumeRequest      &request)
   {
+    const std::string &text = request.end_time;
+    if (!text.empty())
+      {
+        std::size_t used  = 0;
+        double      value = 0;
+        try
+          {
+            value = std::stod(text, &used);
+          }
+        catch (const std::exception &)
+          {
+            used = 0;
+          }
+        require_input(used == text.size() && std::isfinite(value) && value > 0,
+                      "--end-time " + text +
+                        ": expected a time in seconds greater than 0");
+        prm.enter_subsection("Solver");
+        prm.set("End time", text);
+        prm.leave_subsection();
+      }
     Parameters parameters;
     parameters.parse(prm);
     // The run's own directory, wherever it was named from.
-    parameters.output_directory = directory;
-    Simulation(prm, parameters, true).run();
+    parameters.output_directory = request.directory;
+    Simulation(prm,
+               parameters,
+               text.empty() ? Start::resume : Start::resume_with_new_end_time)
+      .run();
   }
 
 
@@ -126,7 +150,7 @@ namespace meshfrac
     const std::filesystem::path directory(parameters.output_directory);
     // Known on rank 0 only: whether this run created the directory.
     bool created = false;
-    if (!resume)
+    if (start == Start::fresh)
       run_on_root(comm, [&]() {
         created = !std::filesystem::exists(directory);
         prepare_output_directory(directory, prm);
@@ -205,9 +229,20 @@ namespace meshfrac
     parallel::distributed::Triangulation<3> triangulation(comm);
     Geometry::read_background_mesh(msh_file, triangulation);
     // The checkpoint to go on from, checked against this run.
-    const std::string checkpoint =
-      resume ? TimeIntegration::Checkpoints(directory, comm).newest() : "";
-    if (resume)
+    const TimeIntegration::Checkpoints checkpoints(directory, comm);
+    const std::string                  checkpoint =
+      start == Start::fresh ? "" : checkpoints.newest();
+    if (start == Start::resume_with_new_end_time)
+      {
+        const double from = checkpoints.time_of(checkpoint);
+        require_input(parameters.solver.end_time > from,
+                      "--end-time " +
+                        format_number(parameters.solver.end_time) +
+                        ": not later than the time of " + checkpoint + " (" +
+                        format_number(from) + " s)");
+        run_on_root(comm, [&]() { record_parameters(directory, prm); });
+      }
+    if (start != Start::fresh)
       triangulation.load(checkpoint + "/triangulation");
     else
       Geometry::refine_near_notch(parameters.geometry, triangulation);

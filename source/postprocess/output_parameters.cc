@@ -64,7 +64,8 @@ namespace meshfrac
         "Simulated time between checkpoints [s] of an explicit EFG run (0: "
         "none). A checkpoint holds the whole state of the run in "
         "OUTPUT_DIR/checkpoint-STEP (the last two are kept); `meshfrac "
-        "--resume OUTPUT_DIR` goes on from the newest one.");
+        "--resume OUTPUT_DIR [--end-time T]` goes on from the newest one "
+        "(to a new Solver/End time T).");
       prm.declare_entry("Checkpoint wall time",
                         "0",
                         dealii::Patterns::Double(0),

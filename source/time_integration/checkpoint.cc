@@ -64,6 +64,20 @@ namespace meshfrac
             return line.substr(key.size() + 1);
         return "";
       }
+
+      /// The header of checkpoint @p path, read on rank 0 and broadcast.
+      std::string
+      read_header(const std::string &path, const MPI_Comm comm)
+      {
+        std::string header;
+        run_on_root(comm, [&]() {
+          std::ifstream     in(fs::path(path) / "header");
+          std::stringstream text;
+          text << in.rdbuf();
+          header = text.str();
+        });
+        return dealii::Utilities::MPI::broadcast(comm, header, 0);
+      }
     } // namespace
 
 
@@ -135,24 +149,19 @@ namespace meshfrac
     std::string
     Checkpoints::newest() const
     {
-      std::string path, header;
+      std::string path;
       run_on_root(comm, [&]() {
         const std::vector<fs::path> all = complete_checkpoints(directory);
-        if (all.empty())
-          return;
-        path = all.back().string();
-        std::ifstream     in(all.back() / "header");
-        std::stringstream text;
-        text << in.rdbuf();
-        header = text.str();
+        if (!all.empty())
+          path = all.back().string();
       });
-      path   = dealii::Utilities::MPI::broadcast(comm, path, 0);
-      header = dealii::Utilities::MPI::broadcast(comm, header, 0);
+      path = dealii::Utilities::MPI::broadcast(comm, path, 0);
       const std::string where = "--resume " + directory;
       require_input(!path.empty(),
                     where + ": the directory holds no complete checkpoint "
                             "(checkpoint-*/header); set Output/Checkpoint "
                             "interval or Checkpoint wall time in the run");
+      const std::string header = read_header(path, comm);
       require_input(header_entry(header, "format") == std::to_string(format),
                     where + ": " + path +
                       " was written by another version of meshfrac "
@@ -174,6 +183,14 @@ namespace meshfrac
                       " was written with another parameters.prm than the "
                       "one in the directory now");
       return path;
+    }
+
+
+
+    double
+    Checkpoints::time_of(const std::string &path) const
+    {
+      return std::stod(header_entry(read_header(path, comm), "time"));
     }
 
 

@@ -17,27 +17,13 @@
 
 #include "checkpoint_test_tools.h"
 
-#include <deal.II/base/mpi.h>
-#include <meshfrac/application/program.h>
-#include <meshfrac/application/simulation.h>
 #include <tuple>
 
 namespace
 {
   namespace fs = std::filesystem;
 
-  const meshfrac::ProgramDescription program{
-    "meshfrac",
-    "",
-    &meshfrac::Simulation::declare_parameters,
-    &meshfrac::Simulation::run_from_parameters,
-    &meshfrac::Simulation::resume_from_parameters};
-
-  bool
-  root()
-  {
-    return dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0;
-  }
+  using meshfrac_test::root;
 
   /// The checkpoint directories of @p directory, oldest first.
   std::vector<fs::path>
@@ -90,9 +76,9 @@ main(int argc, char **argv)
         }
       MPI_Barrier(MPI_COMM_WORLD);
       std::string error;
-      log.check(meshfrac::run_program_initialized({full + ".prm"},
-                                                  program,
-                                                  error) == 0,
+      log.check(meshfrac::run_program_initialized(
+                  {full + ".prm"}, meshfrac_test::meshfrac_program(), error) ==
+                  0,
                 "the uninterrupted run ends normally" +
                   (error.empty() ? "" : ": " + error));
       if (root())
@@ -108,11 +94,11 @@ main(int argc, char **argv)
       log.check(facets > 0,
                 "the run resumes after its first crack facets (" +
                   std::string(facets > 0 ? "some" : "none") + " at 6 us)");
-      log.check(meshfrac::run_program_initialized({"--resume", resumed},
-                                                  program,
-                                                  error) == 0,
-                "the resumed run ends normally" +
-                  (error.empty() ? "" : ": " + error));
+      log.check(
+        meshfrac::run_program_initialized({"--resume", resumed},
+                                          meshfrac_test::meshfrac_program(),
+                                          error) == 0,
+        "the resumed run ends normally" + (error.empty() ? "" : ": " + error));
       meshfrac_test::same_results(log, full, resumed);
     }
 
@@ -136,7 +122,7 @@ main(int argc, char **argv)
       std::string error;
       const int   status =
         meshfrac::run_program_initialized({"--resume", directory},
-                                          program,
+                                          meshfrac_test::meshfrac_program(),
                                           error);
       log.check(status != 0 && error.find(expected) != std::string::npos &&
                   error.find('\n') == std::string::npos,

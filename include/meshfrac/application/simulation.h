@@ -3,6 +3,7 @@
 
 #include <deal.II/base/parameter_handler.h>
 #include <meshfrac/application/parameters.h>
+#include <meshfrac/application/program.h>
 #include <meshfrac/geometry/background_mesh.h>
 #include <meshfrac/postprocess/run_summary.h>
 
@@ -20,16 +21,29 @@ namespace meshfrac
   class Simulation
   {
   public:
+    /// How a run starts.
+    enum class Start
+    {
+      /// From t = 0, in a directory prepared for it.
+      fresh,
+      /// From the newest checkpoint of its output directory, whose
+      /// parameters.prm the parameters were read from and which stays as
+      /// it is.
+      resume,
+      /// The same with another Solver/End time (`--end-time`): once the
+      /// checkpoint is found to be of the directory's parameters.prm, that
+      /// file is rewritten with the new end time and summary.json removed.
+      resume_with_new_end_time
+    };
+
     /**
      * @p prm holds the parsed parameter file (it is written back to
-     * parameters.prm); @p parameters the validated values. With @p resume
-     * the run goes on from the newest checkpoint in the output directory
-     * (whose parameters.prm @p prm was read from, and which stays as it
-     * is).
+     * parameters.prm); @p parameters the validated values; @p start says
+     * whether the run goes on from a checkpoint.
      */
     Simulation(const dealii::ParameterHandler &prm,
                const Parameters               &parameters,
-               bool                            resume = false);
+               Start                           start = Start::fresh);
 
     /// Run; throws InputError for an option that is not available.
     void
@@ -44,11 +58,16 @@ namespace meshfrac
     run_from_parameters(dealii::ParameterHandler &prm,
                         const std::string        &filename);
 
-    /// Entry point for `meshfrac --resume OUTPUT_DIR`: @p prm holds
-    /// @p directory's parameters.prm; go on from its newest checkpoint.
+    /**
+     * Entry point for `meshfrac --resume OUTPUT_DIR [--end-time T]`: @p prm
+     * holds the directory's parameters.prm; go on from its newest
+     * checkpoint, to the end time of @p request if it gives one (which must
+     * be a positive number of seconds later than the checkpoint; an
+     * InputError otherwise).
+     */
     static void
     resume_from_parameters(dealii::ParameterHandler &prm,
-                           const std::string        &directory);
+                           const ResumeRequest      &request);
 
   private:
     /// Throw InputError for every chosen option that is not implemented yet.
@@ -71,7 +90,7 @@ namespace meshfrac
 
     const dealii::ParameterHandler &prm;
     const Parameters               &parameters;
-    const bool                      resume;
+    const Start                     start;
   };
 } // namespace meshfrac
 

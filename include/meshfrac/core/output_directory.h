@@ -16,6 +16,16 @@ namespace meshfrac
   void
   prepare_output_directory(const std::filesystem::path  &directory,
                            const dealii::ParameterHandler &prm);
+
+  /**
+   * Record in the existing @p directory that a run goes on with the
+   * parameters @p prm (call on one rank): remove its summary.json and write
+   * @p prm to parameters.prm. Throws an InputError naming the directory if
+   * that fails.
+   */
+  void
+  record_parameters(const std::filesystem::path    &directory,
+                    const dealii::ParameterHandler &prm);
 } // namespace meshfrac
 
 #endif

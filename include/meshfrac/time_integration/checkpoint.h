@@ -47,6 +47,11 @@ namespace meshfrac
       std::string
       newest() const;
 
+      /// The simulated time [s] at which checkpoint @p path was written.
+      /// Collective.
+      double
+      time_of(const std::string &path) const;
+
       /// Load the state of checkpoint @p path into @p serialize. Collective.
       void
       read(const std::string                    &path,
