@@ -17,6 +17,16 @@ namespace meshfrac
 
 
 
+    const ChoiceNames<LoadingParameters::FarEnd> &
+    LoadingParameters::far_end_names()
+    {
+      static const ChoiceNames<FarEnd> names{{"open", FarEnd::open},
+                                             {"closed", FarEnd::closed}};
+      return names;
+    }
+
+
+
     void
     LoadingParameters::declare(dealii::ParameterHandler &prm)
     {
@@ -31,6 +41,17 @@ namespace meshfrac
           "uniform pressure, the closed-form Taylor-Zeldovich detonation "
           "wave ignited at x = 0 at t = 0 for the gas of subsection Gas, "
           "or a p(x, t) table written by meshfrac-detonation.");
+        prm.declare_entry(
+          "Far end",
+          far_end_names().name(LoadingParameters().far_end),
+          far_end_names().pattern(),
+          "The tube's end at x = Geometry/Tube length for Model = Taylor "
+          "wave: open, the wave of an infinitely long tube (no reflection); "
+          "closed, a rigid wall: the wave and, once the front reaches it at "
+          "Tube length / U_CJ, the shock it reflects, from two runs of the "
+          "reactive Euler solver on 0.5 mm cells, in the closed tube and in "
+          "a longer one (doc/theory.md section 5.5; identical to open until "
+          "the front reaches the end).");
         prm.declare_entry(
           "Pressure",
           "0",
@@ -87,6 +108,7 @@ namespace meshfrac
       prm.enter_subsection("Loading");
       {
         model                   = model_names().parse(prm.get("Model"));
+        far_end                 = far_end_names().parse(prm.get("Far end"));
         pressure                = prm.get_double("Pressure");
         ramp_time               = prm.get_double("Ramp time");
         outside_pressure        = prm.get_double("Outside pressure");
@@ -99,6 +121,10 @@ namespace meshfrac
       require_input(model != Model::pressure_table || !table_file.empty(),
                     "Loading/Table file must name a file for Loading/Model = "
                     "pressure table");
+      require_input(far_end == FarEnd::open || model == Model::taylor_wave,
+                    "Loading/Far end = closed is for Loading/Model = Taylor "
+                    "wave (a pressure table holds the reflections of its own "
+                    "tube)");
     }
   } // namespace Loading
 } // namespace meshfrac

@@ -4,6 +4,7 @@
 #include <meshfrac/core/parameter_file.h>
 #include <meshfrac/loading/constant_pressure.h>
 #include <meshfrac/loading/pressure_history.h>
+#include <meshfrac/loading/reflected_taylor_wave_pressure.h>
 #include <meshfrac/loading/tabulated_pressure.h>
 #include <meshfrac/loading/taylor_wave_pressure.h>
 
@@ -153,6 +154,14 @@ namespace meshfrac
       if (parameters.model == Model::constant_pressure)
         return std::make_unique<ConstantPressure>(parameters.pressure,
                                                   parameters.ramp_time);
+      if (parameters.model == Model::taylor_wave &&
+          parameters.far_end == LoadingParameters::FarEnd::closed)
+        return std::make_unique<ReflectedTaylorWavePressure>(
+          parameters.gas,
+          parameters.outside_pressure,
+          tube_length,
+          end_time,
+          reflection_cell_size);
       if (parameters.model == Model::taylor_wave)
         return std::make_unique<TaylorWavePressure>(
           TwoGammaGas(parameters.gas).chapman_jouguet(),

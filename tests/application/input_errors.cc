@@ -217,6 +217,14 @@ main(int argc, char **argv)
                   "line 5: the pressures are absolute and must not be "
                   "negative");
 
+  check_bad_input(log,
+                  "far_end_without_wave",
+                  short_run +
+                    "subsection Loading\n  set Model = constant pressure\n"
+                    "  set Far end = closed\nend\n",
+                  "Loading/Far end = closed is for Loading/Model = Taylor "
+                  "wave");
+
   // Runs beyond any machine: a mesh of more than 10^8 cells, an end time
   // that needs more than 10^9 steps (a density of 1e-20 kg/m^3 gives a
   // wave speed of 3e15 m/s and steps of 1e-19 s).

@@ -34,6 +34,21 @@ namespace meshfrac
       static const ChoiceNames<Model> &
       model_names();
 
+      /// The tube's end at x = Geometry/Tube length, for the Taylor wave
+      /// (Loading/Far end).
+      enum class FarEnd
+      {
+        /// No end: the wave of an infinitely long tube.
+        open,
+        /// A rigid wall that reflects the detonation
+        /// (ReflectedTaylorWavePressure).
+        closed
+      };
+
+      /// The names of the far-end choices in the parameter file.
+      static const ChoiceNames<FarEnd> &
+      far_end_names();
+
       /// The wall pressure model (Loading/Model).
       Model  model     = Model::taylor_wave;
       /// The constant pressure [Pa] (Model = constant pressure).
@@ -41,6 +56,8 @@ namespace meshfrac
       /// The constant pressure grows linearly from 0 to its value over this
       /// time [s]; 0: suddenly applied.
       double ramp_time = 0;
+      /// The far end of the tube of the Taylor wave (Loading/Far end).
+      FarEnd far_end = FarEnd::open;
       /// Pressure outside the tube, subtracted from the gas pressure of the
       /// Taylor wave and of the table [Pa].
       double outside_pressure = 0;
