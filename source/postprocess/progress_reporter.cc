@@ -1,4 +1,6 @@
+#include <cmath>
 #include <cstdio>
+#include <limits>
 #include <meshfrac/postprocess/progress_reporter.h>
 
 namespace meshfrac
@@ -15,6 +17,7 @@ namespace meshfrac
       , interval(interval)
       , start(Clock::now())
       , last(start)
+      , first_time(std::numeric_limits<double>::quiet_NaN())
     {
     }
 
@@ -36,13 +39,16 @@ namespace meshfrac
                              const bool         force)
     {
       const auto now = Clock::now();
+      if (std::isnan(first_time))
+        first_time = time;
       if (!active ||
           (!force &&
            std::chrono::duration<double>(now - last).count() < interval))
         return;
       last              = now;
       const double wall = elapsed();
-      const double eta  = time > 0 ? wall * (end_time - time) / time : 0.;
+      const double eta =
+        time > first_time ? wall * (end_time - time) / (time - first_time) : 0.;
       const double done = end_time > 0 ? 100 * time / end_time : 100.;
       char         line[256];
       std::snprintf(

@@ -12,7 +12,9 @@ namespace meshfrac
      * Progress lines of a long run: step, simulated time (and the fraction
      * of the end time), time step, wall time, estimated time to the end and
      * the energy balance error - at most one line per interval of wall time,
-     * so that the terminal stays readable whatever the step count.
+     * so that the terminal stays readable whatever the step count. The
+     * estimate extrapolates the rate since the first report, whose
+     * simulated time need not be 0 (a run resumed from a checkpoint).
      */
     class ProgressReporter
     {
@@ -26,7 +28,8 @@ namespace meshfrac
                        double        end_time,
                        double        interval);
 
-      /// Print a line if the interval has passed (or if @p force).
+      /// Print a line if the interval has passed (or if @p force). Call it
+      /// every step from the first on.
       void
       report(unsigned int step,
              double       time,
@@ -46,6 +49,8 @@ namespace meshfrac
       const double            interval;
       const Clock::time_point start;
       Clock::time_point       last;
+      /// The simulated time of the first report (NaN before it).
+      double first_time;
     };
   } // namespace Postprocess
 } // namespace meshfrac
