@@ -142,10 +142,15 @@ namespace meshfrac
     double
     ThroughCracks::first_contact(const Point<3> &a, const Point<3> &b) const
     {
-      const auto   pa = coordinates(a), pb = coordinates(b);
+      const auto   pa     = coordinates(a);
+      auto         pb     = coordinates(b);
       const double period = mid_surface.shape() == MidSurface::Shape::cylinder ?
                               2 * M_PI * std::hypot(a[1], a[2]) :
                               0.;
+      // Unwrap b next to a: a segment across the angle +-pi (opposite the
+      // notch) is short, not one that runs round the whole tube.
+      if (period > 0)
+        pb[1] += period * std::round((pa[1] - pb[1]) / period);
       const double tolerance = 1e-9 * length;
       double       first     = std::numeric_limits<double>::max();
       for (const Segment &segment : all_segments)

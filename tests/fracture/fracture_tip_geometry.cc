@@ -17,8 +17,8 @@
 //    profile turns by the kink angle of its K_II / K_I.
 // 4. Through cracks on the tube's mid-surface: a seed of two tips, growth
 //    along a helix (the arc length and the angle it sweeps), the faces read
-//    behind a tip, a tip that meets another crack ends on it, and
-//    branching. (The circumferential extent of a crack is measured on its
+//    behind a tip, a tip that meets another crack ends on it,
+//    branching, and a tip that crosses the angle +-180 degrees runs on. (The circumferential extent of a crack is measured on its
 //    facets: crack_statistics.)
 
 #include "tests.h"
@@ -161,6 +161,28 @@ main()
                                                           left.position)) /
     degree;
   log.check(std::abs(spread - 30) < 1e-6, "the branches are 30 deg apart");
+
+  // A tip that crosses the angle +-180 degrees (opposite the notch) runs
+  // on: the crack on the notch's line at x = 0.2 .. 0.22 is half the tube
+  // away, not in its way (the unrolled step is short, not one round the
+  // whole tube).
+  cracks.add_crack({Point<3>(0.2, R, 0), Point<3>(0.22, R, 0)}, false, 0);
+  const double start = M_PI - 3 * degree;
+  cracks.add_seed(Point<3>(0.21, R * std::cos(start), R * std::sin(start)),
+                  cracks.surface().rotate(
+                    Tensor<1, 3>({1., 0., 0.}),
+                    Point<3>(0.21, R * std::cos(start), R * std::sin(start)),
+                    -90 * degree),
+                  0);
+  const unsigned int across = cracks.tips().size() - 2;
+  for (unsigned int i = 0; i < 3; ++i)
+    cracks.advance(across, 0, (1 + i) * 1e-6);
+  log << "across +-180 deg: angle " << std::setprecision(4)
+      << cracks.surface().angle(cracks.tips()[across].position) / degree
+      << " deg\n";
+  log.check(cracks.tips()[across].active &&
+              std::abs(cracks.tips()[across].grown - 3e-3) < 1e-6,
+            "a tip across the angle +-180 deg runs on");
 
   return log.status();
 }
