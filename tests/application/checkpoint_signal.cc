@@ -1,6 +1,8 @@
 // A graceful stop (doc/verification.md section 14): the meshfrac executable,
 // on 1 rank and under `mpirun -np 2` (its ranks), is sent SIGTERM once its crack has
-// started (statistics.csv shows crack facets). It must finish its step,
+// started (statistics.csv shows crack facets, at about 7 us of the 12 us
+// run: the rest of the run leaves a loaded machine time to deliver the
+// signal before the run ends). It must finish its step,
 // write a checkpoint, say so in one error line and exit with a non-zero
 // status; `meshfrac --resume` of its directory must then end normally with
 // the same statistics.csv, gauges.csv, crack.pvd, solution.pvd, last crack
@@ -55,7 +57,7 @@ int
 main()
 {
   meshfrac_test::Log log;
-  const double       end_time = 8e-6, interval = 0;
+  const double       end_time = 12e-6, interval = 0;
   for (const unsigned int ranks : {1u, 2u})
     {
       const std::string tag       = std::to_string(ranks);
