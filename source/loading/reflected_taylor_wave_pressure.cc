@@ -41,6 +41,15 @@ namespace meshfrac
 
 
 
+      /// The solver's cells in the closed tube of length @p length.
+      unsigned int
+      cells(const double length, const double cell_size)
+      {
+        return static_cast<unsigned int>(std::lround(length / cell_size));
+      }
+
+
+
       /// The number of doublings of @p length past which the front of
       /// speed @p speed does not get by @p end_time.
       unsigned int
@@ -65,20 +74,18 @@ namespace meshfrac
       : incident(TwoGammaGas(gas).chapman_jouguet(), outside_pressure)
       , closed_tube(solver_table(gas,
                                  tube_length,
-                                 static_cast<unsigned int>(
-                                   std::lround(tube_length / cell_size)),
+                                 cells(tube_length, cell_size),
                                  end_time))
       , long_tube([&]() {
         const unsigned int k =
           doublings(tube_length,
                     TwoGammaGas(gas).chapman_jouguet().detonation_speed,
                     end_time);
-        // Doubling the length and the number of cells keeps the cell size
-        // to the last bit.
+        // Doubling the length and the (integer) number of cells keeps the
+        // cell size to the last bit, whatever the length.
         return solver_table(gas,
                             std::ldexp(tube_length, k),
-                            static_cast<unsigned int>(std::lround(
-                              std::ldexp(tube_length / cell_size, k))),
+                            cells(tube_length, cell_size) << k,
                             end_time);
       }())
     {
