@@ -134,6 +134,15 @@ namespace meshfrac
                   "Output/Checkpoint interval and Checkpoint wall time are "
                   "for explicit EFG runs (Solver/Method = EFG, Analysis = "
                   "explicit dynamics); set them to 0");
+    require_input(
+      parameters.loading.venting == Loading::LoadingParameters::Venting::none ||
+        (solver.method == Method::efg &&
+         solver.analysis == Analysis::explicit_dynamics && fracture.enable &&
+         fracture.propagation ==
+           Fracture::FractureParameters::Propagation::crack_tip_opening_angle),
+      "Loading/Venting = through cracks vents through the crack tips' "
+      "cracks: it needs Solver/Method = EFG, Analysis = explicit dynamics "
+      "and Fracture/Propagation = crack tip opening angle");
   }
 
 

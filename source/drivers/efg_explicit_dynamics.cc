@@ -2,6 +2,7 @@
 #include <deal.II/base/mpi.h>
 #include <iomanip>
 #include <memory>
+#include <meshfrac/drivers/crack_venting.h>
 #include <meshfrac/drivers/efg_explicit_dynamics.h>
 #include <meshfrac/efg/visibility.h>
 #include <meshfrac/efg_solid/efg_explicit_system.h>
@@ -9,12 +10,15 @@
 #include <meshfrac/fracture/crack_statistics.h>
 #include <meshfrac/fracture/crack_tip_criterion.h>
 #include <meshfrac/fracture/fracture_model.h>
+#include <meshfrac/loading/detonation_parameters.h>
 #include <meshfrac/loading/radial_velocity.h>
+#include <meshfrac/loading/reflected_taylor_wave_pressure.h>
 #include <meshfrac/postprocess/crack_output.h>
 #include <meshfrac/postprocess/csv_writer.h>
 #include <meshfrac/postprocess/patch_series.h>
 #include <meshfrac/postprocess/strain_gauges.h>
 #include <meshfrac/time_integration/explicit_loop.h>
+#include <optional>
 
 namespace meshfrac
 {
@@ -430,6 +434,13 @@ namespace meshfrac
           return fragments;
         }
 
+        /// The crack-tip model (null without it).
+        const Fracture::CrackTipPropagation *
+        crack_tips() const
+        {
+          return model ? model->crack_tips() : nullptr;
+        }
+
       private:
         const EFGExplicitSystem                 &system;
         std::ostream                            &out;
@@ -473,12 +484,38 @@ namespace meshfrac
 
 
 
-      /// The EFG system of the run's parameters on @p triangulation.
+      /// The wall pressure of the run's parameters: with Loading/Venting
+      /// = through cracks, the closed tube's wave vented by the openings.
+      std::unique_ptr<Loading::PressureHistory>
+      create_load(const Parameters &parameters)
+      {
+        const auto &loading  = parameters.loading;
+        const auto &geometry = parameters.geometry;
+        if (loading.venting == Loading::LoadingParameters::Venting::none)
+          return Loading::create_pressure_history(loading,
+                                                  geometry.tube_length,
+                                                  parameters.solver.end_time);
+        const double r = geometry.inner_radius();
+        return std::make_unique<Loading::ReflectedTaylorWavePressure>(
+          loading.gas,
+          loading.outside_pressure,
+          geometry.tube_length,
+          parameters.solver.end_time,
+          Loading::reflection_cell_size,
+          Loading::ReflectedTaylorWavePressure::Venting{
+            M_PI * r * r, loading.discharge_coefficient});
+      }
+
+
+
+      /// The EFG system of the run's parameters on @p triangulation, loaded
+      /// by @p load.
       std::unique_ptr<EFGExplicitSystem>
       create_system(
         const Parameters                              &parameters,
         const parallel::distributed::Triangulation<3> &triangulation,
-        const EFG::Visibility<3>                      &obstacles)
+        const EFG::Visibility<3>                      &obstacles,
+        std::unique_ptr<Loading::PressureHistory>      load)
       {
         const auto &geometry = parameters.geometry;
         auto        system   = std::make_unique<EFGExplicitSystem>(
@@ -486,9 +523,7 @@ namespace meshfrac
           parameters.efg,
           &obstacles,
           Material::create_material_model(parameters.material),
-          Loading::create_pressure_history(parameters.loading,
-                                           geometry.tube_length,
-                                           parameters.solver.end_time),
+          std::move(load),
           parameters.boundary_conditions.fixed_ends(),
           geometry.tube_length);
         if (const double v0 = parameters.loading.initial_radial_velocity;
@@ -535,8 +570,14 @@ namespace meshfrac
       const bool     root = Utilities::MPI::this_mpi_process(comm) == 0;
 
       EFG::Visibility<3> obstacles = initial_obstacles(parameters);
+      std::unique_ptr<Loading::PressureHistory> load = create_load(parameters);
+      auto *const                               vented_load =
+        parameters.loading.venting ==
+            Loading::LoadingParameters::Venting::through_cracks ?
+                                        static_cast<Loading::ReflectedTaylorWavePressure *>(load.get()) :
+                                        nullptr;
       const std::unique_ptr<EFGExplicitSystem> system_pointer =
-        create_system(parameters, triangulation, obstacles);
+        create_system(parameters, triangulation, obstacles, std::move(load));
       EFGExplicitSystem &system = *system_pointer;
       report_system(system, out);
       const auto   n_particles = system.particles().n_global();
@@ -557,9 +598,19 @@ namespace meshfrac
       FractureRecord                  fracture(
         parameters, system, obstacles, probe, solution, directory, out);
 
+      // The load's gas run takes a row of the detonation table at a time.
+      std::optional<CrackVenting> venting;
+      if (vented_load)
+        venting.emplace(*vented_load,
+                        Loading::DetonationParameters().output_interval,
+                        directory,
+                        comm);
+
       ExplicitLoopHooks hooks;
       hooks.after_step = [&](const CentralDifference::StepInfo &info) {
         fracture.after_step(info);
+        if (venting && fracture.crack_tips())
+          venting->after_step(*fracture.crack_tips(), system, info.time);
       };
       hooks.column_names   = FractureRecord::column_names();
       hooks.solver_columns = [&]() { return fracture.columns(); };
@@ -569,7 +620,11 @@ namespace meshfrac
         solution.write(time, velocity, fracture.damage());
         fracture.write_output(time);
       };
-      hooks.serialize = [&](Archive &archive) { archive &fracture &solution; };
+      hooks.serialize = [&](Archive &archive) {
+        archive &fracture &solution;
+        if (venting)
+          venting->serialize(archive);
+      };
       hooks.checkpoint_files = [&](const std::string &checkpoint) {
         triangulation.save(checkpoint + "/triangulation");
       };
@@ -590,6 +645,8 @@ namespace meshfrac
       summary.n_cells             = triangulation.n_global_active_cells();
       summary.material_volume     = volume;
       fracture.summarise(summary);
+      if (venting)
+        venting->summarise(summary);
       summary.solver_keys.set("time_internal_force_s",
                               Utilities::MPI::max(system.internal_force_time(),
                                                   comm));

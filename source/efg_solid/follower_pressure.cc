@@ -115,6 +115,7 @@ namespace meshfrac
         for (unsigned int k = 0; k < point.size(); ++k)
           if (k == 0 || group[k] != group[k - 1])
             coefficients.gather_group(faces, group[k], u, F.data() + k);
+      pressure->prepare(time);
       pressure->pressures(make_array_view(std::as_const(axial_position)),
                           time,
                           make_array_view(p));

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 #include <meshfrac/fracture/crack_tip_propagation.h>
 
@@ -181,6 +182,57 @@ namespace meshfrac
             segments.push_back(through_cracks.advance(tip, e.kink_angle, time));
         }
       return segments;
+    }
+
+
+
+    std::vector<CrackTipPropagation::Opening>
+    CrackTipPropagation::openings(const CrackableBody &body) const
+    {
+      const MidSurface &surface = through_cracks.surface();
+      const double      offset  = face_offset * through_cracks.segment_length();
+      const auto       &segments = through_cracks.segments();
+      std::vector<Opening>      result;
+      std::vector<Point<3>>     points;
+      std::vector<Tensor<1, 3>> directions;
+      std::vector<double>       lengths;
+      for (const ThroughCracks::Segment &s : segments)
+        {
+          // A long segment (an initial crack or notch is one) is read in
+          // pieces of about a segment length.
+          const double       length = (s.b - s.a).norm();
+          const unsigned int n =
+            std::max(1u,
+                     static_cast<unsigned int>(std::ceil(
+                       length / through_cracks.segment_length() - 1e-9)));
+          const Tensor<1, 3> t = (s.b - s.a) / length;
+          for (unsigned int k = 0; k < n; ++k)
+            {
+              const Point<3> centre =
+                surface.project(s.a + ((k + 0.5) / n) * (s.b - s.a));
+              Tensor<1, 3> m = cross_product_3d(surface.normal(centre), t);
+              m /= m.norm();
+              const Point<3> x = surface.at_depth(centre, depth);
+              points.push_back(x + offset * m);
+              points.push_back(x - offset * m);
+              directions.push_back(t);
+              lengths.push_back(length / n);
+              result.push_back({centre, 0.});
+            }
+        }
+      if (segments.empty())
+        return result;
+      const std::vector<std::optional<Tensor<1, 3>>> u =
+        body.displacements_at(points);
+      for (unsigned int k = 0; k < result.size(); ++k)
+        if (u[2 * k] && u[2 * k + 1])
+          {
+            const Tensor<1, 3> jump = *u[2 * k] - *u[2 * k + 1];
+            result[k].area =
+              lengths[k] *
+              (jump - (jump * directions[k]) * directions[k]).norm();
+          }
+      return result;
     }
 
 

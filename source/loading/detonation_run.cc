@@ -97,49 +97,112 @@ namespace meshfrac
 
 
 
-    DetonationResult
-    simulate_detonation(const DetonationParameters &parameters,
-                        std::ostream               &progress)
+    namespace
     {
-      const TwoGammaGas gas(parameters.gas);
-      DetonationResult  result;
-      result.cj         = gas.chapman_jouguet();
-      const CJState &cj = result.cj;
+      /// The settings of the run's solver: the burn at U_CJ.
+      EulerSettings
+      settings_of(const DetonationParameters &parameters, const CJState &cj)
+      {
+        EulerSettings settings = parameters.euler;
+        settings.burn_speed    = cj.detonation_speed;
+        return settings;
+      }
+    } // namespace
 
-      EulerSettings settings = parameters.euler;
-      settings.burn_speed    = cj.detonation_speed;
-      ReactiveEulerSolver solver(gas, settings);
-      const double        L = settings.length;
 
+
+    DetonationRows::DetonationRows(const DetonationParameters &parameters_in)
+      : parameters(parameters_in)
+      , cj_state(TwoGammaGas(parameters.gas).chapman_jouguet())
+      , euler(TwoGammaGas(parameters.gas), settings_of(parameters, cj_state))
+      , last_row(std::max(1l,
+                          std::lround(parameters.end_time /
+                                      parameters.output_interval)))
+    {
+      const TwoGammaGas &gas = euler.gas_model();
+      const CJState     &cj  = cj_state;
       const GasState unburnt{cj.initial_density, 0, cj.initial_pressure, 1};
       const GasState driver{cj.pressure /
                               (gas.gas_constant(0) * cj.temperature),
                             0,
                             cj.pressure,
                             0};
-      const bool     ignite = settings.reaction == ReactionModel::arrhenius;
-      solver.set_initial_state([&](const double x) {
+      const bool ignite = parameters.euler.reaction == ReactionModel::arrhenius;
+      euler.set_initial_state([&](const double x) {
         return ignite && x < parameters.ignition_length ? driver : unburnt;
       });
-      const double mass_0   = solver.total_mass(),
-                   energy_0 = solver.total_energy();
 
-      result.table.gas = parameters.gas.named_values();
+      const double       L = parameters.euler.length;
       const unsigned int n_intervals =
         std::max(1l,
                  std::lround(std::ceil(L / parameters.station_spacing - 1e-9)));
       for (unsigned int j = 0; j <= n_intervals; ++j)
-        result.table.stations.push_back(
+        station_positions.push_back(
           std::min(j * parameters.station_spacing, L));
+    }
+
+
+
+    void
+    DetonationRows::advance_to_next_row(const std::function<void()> &after_step)
+    {
+      AssertThrow(current_row < last_row,
+                  dealii::ExcMessage("the detonation run has ended"));
+      ++current_row;
+      const double t_row =
+        std::min(current_row * parameters.output_interval, parameters.end_time);
+      while (euler.time() < t_row * (1 - 1e-12))
+        {
+          euler.advance(t_row - euler.time());
+          if (after_step)
+            after_step();
+        }
+    }
+
+
+
+    std::vector<double>
+    DetonationRows::wall_pressures() const
+    {
+      std::vector<double> row;
+      for (const double x : station_positions)
+        row.push_back(euler.wall_pressure(x));
+      return row;
+    }
+
+
+
+    void
+    DetonationRows::serialize(Archive &archive)
+    {
+      archive.section("DetonationRows");
+      archive &current_row;
+      euler.serialize(archive);
+    }
+
+
+
+    DetonationResult
+    simulate_detonation(const DetonationParameters &parameters,
+                        std::ostream               &progress)
+    {
+      DetonationRows             rows(parameters);
+      const ReactiveEulerSolver &solver = rows.solver();
+      DetonationResult           result;
+      result.cj             = rows.cj();
+      const CJState &cj     = result.cj;
+      const double   L      = parameters.euler.length;
+      const double   mass_0 = solver.total_mass(),
+                   energy_0 = solver.total_energy();
+
+      result.table.gas      = parameters.gas.named_values();
+      result.table.stations = rows.stations();
 
       const double threshold =
         cj.initial_pressure + 0.5 * (cj.pressure - cj.initial_pressure);
       bool       tracking = true;
       const auto record   = [&]() {
-        std::vector<double> row;
-        for (const double x : result.table.stations)
-          row.push_back(solver.wall_pressure(x));
-        result.table.add_row(solver.time(), row);
+        result.table.add_row(solver.time(), rows.wall_pressures());
         if (tracking)
           {
             const double x_front = front_position(solver, threshold);
@@ -152,30 +215,23 @@ namespace meshfrac
       dealii::Timer timer;
       double        last_progress = 0;
       record();
-      const unsigned int n_rows =
-        std::max(1l,
-                 std::lround(parameters.end_time / parameters.output_interval));
-      for (unsigned int row = 1; row <= n_rows; ++row)
+      while (rows.row() < rows.n_rows())
         {
-          const double t_row =
-            std::min(row * parameters.output_interval, parameters.end_time);
-          while (solver.time() < t_row * (1 - 1e-12))
-            {
-              solver.advance(t_row - solver.time());
-              const double wall = timer.wall_time();
-              if (parameters.progress_interval > 0 &&
-                  wall - last_progress >= parameters.progress_interval)
-                {
-                  last_progress         = wall;
-                  const double fraction = solver.time() / parameters.end_time;
-                  progress << "meshfrac-detonation: step " << solver.n_steps()
-                           << ", t = " << std::setprecision(4) << solver.time()
-                           << " s (" << std::setprecision(3) << 100 * fraction
-                           << "%), wall " << wall << " s, ETA "
-                           << wall * (1 - fraction) / fraction << " s"
-                           << std::endl;
-                }
-            }
+          rows.advance_to_next_row([&]() {
+            const double wall = timer.wall_time();
+            if (parameters.progress_interval > 0 &&
+                wall - last_progress >= parameters.progress_interval)
+              {
+                last_progress         = wall;
+                const double fraction = solver.time() / parameters.end_time;
+                progress << "meshfrac-detonation: step " << solver.n_steps()
+                         << ", t = " << std::setprecision(4) << solver.time()
+                         << " s (" << std::setprecision(3) << 100 * fraction
+                         << "%), wall " << wall << " s, ETA "
+                         << wall * (1 - fraction) / fraction << " s"
+                         << std::endl;
+              }
+          });
           record();
         }
       result.wall_time = timer.wall_time();

@@ -27,6 +27,17 @@ namespace meshfrac
 
 
 
+    const ChoiceNames<LoadingParameters::Venting> &
+    LoadingParameters::venting_names()
+    {
+      static const ChoiceNames<Venting> names{{"none", Venting::none},
+                                              {"through cracks",
+                                               Venting::through_cracks}};
+      return names;
+    }
+
+
+
     void
     LoadingParameters::declare(dealii::ParameterHandler &prm)
     {
@@ -52,6 +63,26 @@ namespace meshfrac
           "reactive Euler solver on 0.5 mm cells, in the closed tube and in "
           "a longer one (doc/theory.md section 5.5; identical to open until "
           "the front reaches the end).");
+        prm.declare_entry(
+          "Venting",
+          venting_names().name(LoadingParameters().venting),
+          venting_names().pattern(),
+          "Does the gas leave through the cracks? none: the load ignores "
+          "them; through cracks (Far end = closed, Solver/Type = EFG "
+          "explicit dynamics, Fracture/Propagation = crack tip opening "
+          "angle): the area the crack faces open (their jump across the "
+          "crack line times the segment length) vents the closed tube's "
+          "run of the reactive Euler solver as choked or subsonic nozzle "
+          "outflow into Outside pressure, so that the rarefaction of the "
+          "escaping gas unloads the wall near the cracks (doc/theory.md "
+          "section 5.6).");
+        prm.declare_entry(
+          "Discharge coefficient",
+          "0.8",
+          Double(0, 1),
+          "Venting: the ratio C_d of the actual to the ideal nozzle's mass "
+          "flow through the cracks' opened area (sharp-edged slits at "
+          "large pressure ratios: 0.8; doc/theory.md section 5.6).");
         prm.declare_entry(
           "Pressure",
           "0",
@@ -109,6 +140,8 @@ namespace meshfrac
       {
         model                   = model_names().parse(prm.get("Model"));
         far_end                 = far_end_names().parse(prm.get("Far end"));
+        venting                 = venting_names().parse(prm.get("Venting"));
+        discharge_coefficient   = prm.get_double("Discharge coefficient");
         pressure                = prm.get_double("Pressure");
         ramp_time               = prm.get_double("Ramp time");
         outside_pressure        = prm.get_double("Outside pressure");
@@ -125,6 +158,9 @@ namespace meshfrac
                     "Loading/Far end = closed is for Loading/Model = Taylor "
                     "wave (a pressure table holds the reflections of its own "
                     "tube)");
+      require_input(venting == Venting::none || far_end == FarEnd::closed,
+                    "Loading/Venting = through cracks needs Loading/Far end "
+                    "= closed (the vented run is the closed tube's)");
     }
   } // namespace Loading
 } // namespace meshfrac

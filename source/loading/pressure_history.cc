@@ -13,6 +13,13 @@ namespace meshfrac
   namespace Loading
   {
     void
+    PressureHistory::prepare(double)
+    {
+    }
+
+
+
+    void
     PressureHistory::pressures(const dealii::ArrayView<const double> &x,
                                const double                           t,
                                const dealii::ArrayView<double>       &p) const
@@ -88,6 +95,16 @@ namespace meshfrac
                       format_number(t_begin) + " .. " + format_number(t_end) +
                       " s, but the run needs 0 .. " + format_number(end_time) +
                       " s (Solver/End time)");
+    }
+
+
+
+    void
+    TabulatedPressure::append_row(const double               t,
+                                  const std::vector<double> &row)
+    {
+      Assert(t > table.times.back(), dealii::ExcMessage("rows go forward"));
+      table.add_row(t, row);
     }
 
 

@@ -103,6 +103,28 @@ namespace meshfrac
 
 
 
+    double
+    nozzle_mass_flux(const double density,
+                     const double pressure,
+                     const double sound_speed,
+                     const double gamma,
+                     const double outside_pressure)
+    {
+      const double r = outside_pressure / pressure;
+      if (r >= 1)
+        return 0;
+      const double critical = std::pow(2 / (gamma + 1), gamma / (gamma - 1));
+      if (r <= critical)
+        return density * sound_speed *
+               std::pow(2 / (gamma + 1), (gamma + 1) / (2 * (gamma - 1)));
+      return density * sound_speed *
+             std::sqrt(
+               2 / (gamma - 1) *
+               (std::pow(r, 2 / gamma) - std::pow(r, (gamma + 1) / gamma)));
+    }
+
+
+
     Limiter
     parse_limiter(const std::string &name)
     {
@@ -143,7 +165,39 @@ namespace meshfrac
         solution[i] = to_conserved(state(cell_centre(i)));
       current_time = 0;
       steps        = 0;
+      initial_mass = total_mass();
       check_state(solution, "initial state");
+    }
+
+
+
+    void
+    ReactiveEulerSolver::set_vent_areas(
+      const std::vector<double> &area_per_length)
+    {
+      require_input(area_per_length.empty() ||
+                      area_per_length.size() == n_cells(),
+                    "venting needs one open area per cell of the gas solver");
+      require_input(area_per_length.empty() || settings.cross_section > 0,
+                    "venting needs the tube's cross-section");
+      vent_area = area_per_length;
+    }
+
+
+
+    double
+    ReactiveEulerSolver::vented_mass() const
+    {
+      return initial_mass - total_mass();
+    }
+
+
+
+    void
+    ReactiveEulerSolver::serialize(Archive &archive)
+    {
+      archive.section("ReactiveEulerSolver");
+      archive &solution &current_time &steps &vent_area &initial_mass;
     }
 
 
@@ -251,6 +305,30 @@ namespace meshfrac
       for (unsigned int i = 0; i < n; ++i)
         for (unsigned int c = 0; c < 4; ++c)
           L[i][c] = (flux[i][c] - flux[i + 1][c]) / dx;
+
+      // The outflow through the openings: mass, axial momentum, total
+      // enthalpy and reactants leave with the nozzle's mass flux.
+      for (unsigned int i = 0; i < vent_area.size(); ++i)
+        if (vent_area[i] > 0)
+          {
+            const GasState &w = primitive[i + 2];
+            const double    Y = w.reactant_fraction;
+            const double    outflow =
+              settings.discharge_coefficient * vent_area[i] /
+              settings.cross_section *
+              nozzle_mass_flux(w.density,
+                               w.pressure,
+                               gas.sound_speed(w.density, w.pressure, Y),
+                               gas.gamma(Y),
+                               settings.outside_pressure) /
+              w.density;
+            // outflow [1/s]: the fraction of the cell's gas that leaves per
+            // unit time; the enthalpy is (rho E + p) per unit volume.
+            L[i][0] -= outflow * U[i][0];
+            L[i][1] -= outflow * U[i][1];
+            L[i][2] -= outflow * (U[i][2] + w.pressure);
+            L[i][3] -= outflow * U[i][3];
+          }
     }
 
 

@@ -132,6 +132,20 @@ main(int argc, char **argv)
                   "Fracture/Fracture energy and Fracture/Flaw spacing are "
                   "for the EFG bonds");
   check_bad_input(log,
+                  "shell_with_venting",
+                  "subsection Loading\n  set Far end = closed\n"
+                  "  set Venting = through cracks\nend\n"
+                  "subsection Solver\n  set Method = Mindlin shell\nend\n" +
+                    mesh_only,
+                  "Loading/Venting = through cracks vents through the crack "
+                  "tips' cracks");
+  check_bad_input(log,
+                  "venting_open_end",
+                  "subsection Loading\n  set Venting = through cracks\nend\n" +
+                    mesh_only,
+                  "Loading/Venting = through cracks needs Loading/Far end = "
+                  "closed");
+  check_bad_input(log,
                   "efg_mass_scaling",
                   "subsection Explicit dynamics\n"
                   "  set Mass scaling time step = 1e-7\nend\n" +

@@ -22,6 +22,7 @@
 // - a negative K (closed faces) never grows;
 // - a tip whose point lies outside the body stops.
 
+#include "field_body.h"
 #include "tests.h"
 
 #include <cmath>
@@ -31,140 +32,38 @@ namespace
 {
   using namespace dealii;
 
-  /// A body that is only its displacement field: the Williams mode I field
-  /// of stress intensity @p K about the origin, for x < x_max.
-  class TipFieldBody : public meshfrac::Fracture::CrackableBody
+  /// The Williams mode I field of stress intensity @p K about the tip at
+  /// (@p tip_x, 0, 0), for x < @p x_max.
+  std::optional<Tensor<1, 3>>
+  tip_field(const Point<3> &X,
+            const double    K,
+            const double    tip_x,
+            const double    x_max)
   {
-  public:
-    TipFieldBody(const double K, const double x_max = 1)
-      : K(K)
-      , x_max(x_max)
-    {}
-
-    std::vector<std::optional<Tensor<1, 3>>>
-    displacements_at(const std::vector<Point<3>> &points) const override
-    {
-      const double E = 69e9, nu = 0.33, mu = E / (2 * (1 + nu));
-      const double kappa = (3 - nu) / (1 + nu);
-      std::vector<std::optional<Tensor<1, 3>>> u(points.size());
-      for (unsigned int k = 0; k < points.size(); ++k)
-        if (points[k][0] < x_max)
-          {
-            const double x = points[k][0] - tip_x;
-            const double r = std::hypot(x, points[k][1]),
-                         theta = std::atan2(points[k][1], x);
-            const double a = K / (2 * mu) * std::sqrt(r / (2 * M_PI));
-            const double c = std::cos(theta / 2), s = std::sin(theta / 2);
-            u[k] = Tensor<1, 3>({a * c * (kappa - 1 + 2 * s * s),
-                                 a * s * (kappa + 1 - 2 * c * c),
-                                 0.});
-          }
-      return u;
-    }
-
-    // The rest of the interface is not read by CrackTipPropagation.
-    const meshfrac::EFG::ParticleSet<3> &
-    particles() const override
-    {
-      throw std::logic_error("not a discretised body");
-    }
-    const meshfrac::EFG::NeighbourSearch<3> &
-    neighbour_search() const override
-    {
-      throw std::logic_error("not a discretised body");
-    }
-    double
-    particle_mass(unsigned int) const override
-    {
-      return 0;
-    }
-    Tensor<1, 3>
-    particle_displacement(unsigned int) const override
-    {
+    if (X[0] >= x_max)
       return {};
-    }
-    void
-    add_particle_forces(
-      std::function<void(std::vector<Tensor<1, 3>> &)>,
-      std::function<meshfrac::Fracture::ParticleForceEnergy()>) override
-    {}
-    double
-    material_volume() const override
-    {
-      return 0;
-    }
-    unsigned int
-    n_local_points() const override
-    {
-      return 0;
-    }
-    const Point<3> &
-    reference_point(unsigned int) const override
-    {
-      return origin;
-    }
-    double
-    point_weight(unsigned int) const override
-    {
-      return 0;
-    }
-    bool
-    points_are_particles() const override
-    {
-      return false;
-    }
-    bool
-    is_active(unsigned int) const override
-    {
-      return true;
-    }
-    void
-    deactivate(unsigned int) override
-    {}
-    SymmetricTensor<2, 3>
-    cauchy_stress(unsigned int) const override
-    {
-      return {};
-    }
-    const Tensor<2, 3> &
-    deformation_gradient(unsigned int) const override
-    {
-      return identity;
-    }
-    double
-    equivalent_plastic_strain(unsigned int) const override
-    {
-      return 0;
-    }
-    double
-    support_radius_at(unsigned int) const override
-    {
-      return 0;
-    }
-    Tensor<1, 3>
-    point_displacement(unsigned int) const override
-    {
-      return {};
-    }
-    std::vector<SymmetricTensor<2, 3>>
-    smoothed_stresses() const override
-    {
-      return {};
-    }
-    unsigned int
-    rebuild_near(const std::vector<BoundingBox<3>> &, double) override
-    {
-      return 0;
-    }
+    const double E = 69e9, nu = 0.33, mu = E / (2 * (1 + nu));
+    const double kappa = (3 - nu) / (1 + nu);
+    const double x     = X[0] - tip_x;
+    const double r = std::hypot(x, X[1]), theta = std::atan2(X[1], x);
+    const double a = K / (2 * mu) * std::sqrt(r / (2 * M_PI));
+    const double c = std::cos(theta / 2), s = std::sin(theta / 2);
+    return Tensor<1, 3>(
+      {a * c * (kappa - 1 + 2 * s * s), a * s * (kappa + 1 - 2 * c * c), 0.});
+  }
 
-    /// Where the tip of the field is (on the x axis).
-    double tip_x = 0;
 
-  private:
-    const double K, x_max;
-    Point<3>     origin;
-    Tensor<2, 3> identity = unit_symmetric_tensor<3>();
-  };
+
+  /// The body of tip_field() with the tip at the origin, or at *tip_x.
+  meshfrac_test::FieldBody
+  tip_field_body(const double  K,
+                 const double  x_max = 1,
+                 const double *tip_x = nullptr)
+  {
+    return meshfrac_test::FieldBody([=](const Point<3> &X) {
+      return tip_field(X, K, tip_x ? *tip_x : 0., x_max);
+    });
+  }
 } // namespace
 
 int
@@ -193,7 +92,7 @@ main()
                                 const FractureParameters   &entries,
                                 std::vector<ThroughCracks::Segment> &segments) {
     CrackTipPropagation tips(entries, setup, length);
-    segments = tips.evaluate(TipFieldBody(K * K_c), 1e-3);
+    segments = tips.evaluate(tip_field_body(K * K_c), 1e-3);
     return tips.cracks().tips().size();
   };
   const auto direction = [](const ThroughCracks::Segment &s) {
@@ -228,11 +127,12 @@ main()
   // The speed limit.
   {
     CrackTipPropagation tips(parameters, setup, length);
-    TipFieldBody        body(1.2 * K_c);
-    const double        t0 = 1e-3;
+    double              tip_x = 0;
+    const auto          body  = tip_field_body(1.2 * K_c, 1, &tip_x);
+    const double        t0    = 1e-3;
     const bool          first = tips.evaluate(body, t0).size() == 1;
     // The field moves with the tip.
-    body.tip_x      = tips.cracks().tips()[0].position[0];
+    tip_x            = tips.cracks().tips()[0].position[0];
     const bool soon = tips.evaluate(body, t0 + 0.5 * per_segment).empty();
     const bool later = tips.evaluate(body, t0 + 1.01 * per_segment).size() == 1;
     log << "speed after two advances " << std::setprecision(0)
@@ -246,7 +146,7 @@ main()
   // A tip outside the body stops.
   {
     CrackTipPropagation tips(parameters, setup, length);
-    tips.evaluate(TipFieldBody(2 * K_c, -1e-3), 1e-3);
+    tips.evaluate(tip_field_body(2 * K_c, -1e-3), 1e-3);
     log.check(!tips.cracks().tips()[0].active,
               "a tip outside the body stops");
   }

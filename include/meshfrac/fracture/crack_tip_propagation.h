@@ -98,6 +98,29 @@ namespace meshfrac
       std::vector<ThroughCracks::Segment>
       evaluate(const CrackableBody &body, double time);
 
+      /// A stretch of crack that the faces have opened.
+      struct Opening
+      {
+        /// The reference centre of the stretch.
+        dealii::Point<3> centre;
+        /// The area the faces open [m^2].
+        double area;
+      };
+
+      /**
+       * The area every stretch of the cracks has opened (the vent of
+       * Loading/Venting; doc/theory.md section 5.6), the segments read in
+       * pieces of about a segment length (an initial crack is one long
+       * segment): its length times the part of the jump of its faces
+       * normal to it at its centre, the faces read as the
+       * tips read theirs (at the reading depth, a tenth of a segment either
+       * side of the cut; in the ligament below a notch, which opens only
+       * once it has broken). Stretches whose faces are not both in the body
+       * open nothing. The same on every rank. Collective.
+       */
+      std::vector<Opening>
+      openings(const CrackableBody &body) const;
+
       /// The cracks and their tips.
       const ThroughCracks &
       cracks() const

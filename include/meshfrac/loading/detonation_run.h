@@ -2,8 +2,11 @@
 #define meshfrac_loading_detonation_run_h
 
 #include <deal.II/base/parameter_handler.h>
+#include <functional>
+#include <meshfrac/core/archive.h>
 #include <meshfrac/loading/detonation_parameters.h>
 #include <meshfrac/loading/pressure_table.h>
+#include <meshfrac/loading/reactive_euler_solver.h>
 #include <meshfrac/loading/two_gamma_gas.h>
 #include <ostream>
 #include <string>
@@ -44,6 +47,86 @@ namespace meshfrac
       double       cell_size;
       /// Wall time of the time loop [s].
       double wall_time;
+    };
+
+
+
+    /**
+     * The reactive Euler run of @p parameters, row by row of its table: the
+     * solver at t = 0 (programmed burn at U_CJ, or Arrhenius kinetics lit
+     * by the driver section), advanced from one row time to the next
+     * always the same way (steps of the stable size, the last one cut to
+     * end on the row's time), so that two runs of the same parameters
+     * agree to the last bit while nothing else changes them (venting).
+     */
+    class DetonationRows
+    {
+    public:
+      /// The run of @p parameters (copied) at its first row, t = 0.
+      explicit DetonationRows(const DetonationParameters &parameters);
+
+      /// The solver, for its state and its openings.
+      ReactiveEulerSolver &
+      solver()
+      {
+        return euler;
+      }
+
+      /// The solver.
+      const ReactiveEulerSolver &
+      solver() const
+      {
+        return euler;
+      }
+
+      /// The CJ state of the gas.
+      const CJState &
+      cj() const
+      {
+        return cj_state;
+      }
+
+      /// The table's stations [m].
+      const std::vector<double> &
+      stations() const
+      {
+        return station_positions;
+      }
+
+      /// Number of rows after the first: the last is at the end time.
+      unsigned int
+      n_rows() const
+      {
+        return last_row;
+      }
+
+      /// The row that the solver has reached (0 at t = 0).
+      unsigned int
+      row() const
+      {
+        return current_row;
+      }
+
+      /// Advance to the next row's time; @p after_step (may be empty) runs
+      /// after every step.
+      void
+      advance_to_next_row(const std::function<void()> &after_step = {});
+
+      /// The wall pressures at the stations now [Pa].
+      std::vector<double>
+      wall_pressures() const;
+
+      /// Write or read the state (a checkpoint).
+      void
+      serialize(Archive &archive);
+
+    private:
+      DetonationParameters parameters;
+      CJState              cj_state;
+      ReactiveEulerSolver  euler;
+      std::vector<double>  station_positions;
+      unsigned int         last_row;
+      unsigned int         current_row = 0;
     };
 
 

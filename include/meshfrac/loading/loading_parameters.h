@@ -49,6 +49,20 @@ namespace meshfrac
       static const ChoiceNames<FarEnd> &
       far_end_names();
 
+      /// Does the gas leave through the cracks (Loading/Venting)?
+      enum class Venting
+      {
+        /// No: the load ignores the openings of the wall.
+        none,
+        /// Yes: the opened area of the through cracks vents the gas of
+        /// the closed tube's run (ReflectedTaylorWavePressure).
+        through_cracks
+      };
+
+      /// The names of the venting choices in the parameter file.
+      static const ChoiceNames<Venting> &
+      venting_names();
+
       /// The wall pressure model (Loading/Model).
       Model  model     = Model::taylor_wave;
       /// The constant pressure [Pa] (Model = constant pressure).
@@ -58,6 +72,10 @@ namespace meshfrac
       double ramp_time = 0;
       /// The far end of the tube of the Taylor wave (Loading/Far end).
       FarEnd far_end = FarEnd::open;
+      /// Venting through the cracks (Loading/Venting).
+      Venting venting = Venting::none;
+      /// The discharge coefficient C_d of the cracks' openings.
+      double discharge_coefficient = 0.8;
       /// Pressure outside the tube, subtracted from the gas pressure of the
       /// Taylor wave and of the table [Pa].
       double outside_pressure = 0;

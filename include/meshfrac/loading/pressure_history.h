@@ -14,12 +14,20 @@ namespace meshfrac
      * follower load on the inner surface (t dA = -p J F^-T N dA0). x is the
      * axial position measured from the ignition end of the tube, t the time
      * since ignition (or since the start of a constant-pressure load).
-     * Implementations are immutable after construction and thread safe.
+     * The structural solver calls prepare(t) before it asks for pressures at
+     * times up to t: a load that evolves with the structure (venting,
+     * VentedTaylorWavePressure) moves on there; the others are immutable
+     * after construction, and pressure() is thread safe for all.
      */
     class PressureHistory
     {
     public:
       virtual ~PressureHistory() = default;
+
+      /// Make the pressures up to time @p t [s] available (default: they
+      /// are).
+      virtual void
+      prepare(double t);
 
       /// The pressure [Pa] at axial position @p x [m] at time @p t [s].
       virtual double

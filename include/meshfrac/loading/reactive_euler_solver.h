@@ -3,6 +3,7 @@
 
 #include <array>
 #include <functional>
+#include <meshfrac/core/archive.h>
 #include <meshfrac/loading/two_gamma_gas.h>
 #include <vector>
 
@@ -94,7 +95,30 @@ namespace meshfrac
       double pre_exponential_factor = 0;
       /// Arrhenius: activation energy Ea [J/kg].
       double activation_energy = 0;
+      /// Venting (set_vent_areas()): the tube's cross-section S [m^2].
+      double cross_section = 0;
+      /// Venting: the discharge coefficient C_d of the openings.
+      double discharge_coefficient = 1;
+      /// Venting: the pressure outside the tube [Pa].
+      double outside_pressure = 0;
     };
+
+
+
+    /**
+     * The mass flux [kg/(m^2 s)] of gas of density @p density, pressure
+     * @p pressure, sound speed @p sound_speed and ratio of specific heats
+     * @p gamma through an ideal nozzle into @p outside_pressure
+     * (doc/theory.md section 5.6): rho c (2/(gamma+1))^((gamma+1)/(2(gamma-1)))
+     * when choked, rho c sqrt(2/(gamma-1) (r^(2/gamma) - r^((gamma+1)/gamma)))
+     * for a pressure ratio r = p_out/p above the critical one, 0 for r >= 1.
+     */
+    double
+    nozzle_mass_flux(double density,
+                     double pressure,
+                     double sound_speed,
+                     double gamma,
+                     double outside_pressure);
 
 
 
@@ -120,6 +144,15 @@ namespace meshfrac
      * At a wall the mass, energy and species fluxes are exactly zero and
      * the momentum flux is the HLLC star pressure of the mirrored state, so
      * the totals of mass and energy change by round-off only.
+     *
+     * Venting (doc/theory.md section 5.6): where the wall has openings of
+     * area a_i per unit length (set_vent_areas()), gas leaves cell i
+     * through them as through an ideal nozzle of area C_d a_i dx into the
+     * outside pressure: the source -(C_d a_i / S) m'' (1, u, H, Y) in the
+     * equations of mass, momentum, energy and species, m'' the
+     * nozzle_mass_flux() of the cell's state, H = (rho E + p) / rho the
+     * total enthalpy the gas carries out (and its axial momentum u); the
+     * gas that stays expands isentropically.
      */
     class ReactiveEulerSolver
     {
@@ -140,6 +173,23 @@ namespace meshfrac
        */
       double
       advance(double max_dt);
+
+      /**
+       * The openings of the wall from now on: @p area_per_length[i] [m]
+       * the open area per unit length over cell i (empty: none). Needs
+       * EulerSettings::cross_section > 0.
+       */
+      void
+      set_vent_areas(const std::vector<double> &area_per_length);
+
+      /// The mass per unit cross-section that has left through the openings
+      /// [kg/m^2].
+      double
+      vented_mass() const;
+
+      /// Write or read the state (a checkpoint).
+      void
+      serialize(Archive &archive);
 
       /// The stable time step of the current state.
       double
@@ -222,6 +272,10 @@ namespace meshfrac
       unsigned int  steps        = 0;
 
       std::vector<Conserved> solution, stage_1, stage_2, rate;
+      /// The open area per unit length of each cell [m] (empty: none).
+      std::vector<double> vent_area;
+      /// total_mass() of the initial state [kg/m^2].
+      double initial_mass = 0;
       // Scratch of compute_rate: primitives with two ghost cells per side,
       // their limited slopes and the face fluxes.
       std::vector<GasState>  primitive;

@@ -1,10 +1,13 @@
 #ifndef meshfrac_loading_reflected_taylor_wave_pressure_h
 #define meshfrac_loading_reflected_taylor_wave_pressure_h
 
+#include <meshfrac/core/archive.h>
+#include <meshfrac/loading/detonation_run.h>
 #include <meshfrac/loading/gas_parameters.h>
 #include <meshfrac/loading/pressure_history.h>
 #include <meshfrac/loading/tabulated_pressure.h>
 #include <meshfrac/loading/taylor_wave_pressure.h>
+#include <optional>
 
 namespace meshfrac
 {
@@ -33,21 +36,68 @@ namespace meshfrac
      * closed-form wave to the last bit, and after it the wave plus the
      * shock the far end reflects into it (the solver's difference, which
      * cancels the smearing of its front to first order).
+     *
+     * Venting (Loading/Venting = through cracks; doc/theory.md section
+     * 5.6): the closed tube's run then goes on row by row as the structure
+     * asks for its pressures (prepare()), with the openings of the wall
+     * that set_openings() last gave as outflows (ReactiveEulerSolver), so
+     * that p_L - p_2L carries the rarefaction of the gas leaving through
+     * the cracks. Without openings the load is the same to the last bit as
+     * without venting.
      */
     class ReflectedTaylorWavePressure : public PressureHistory
     {
     public:
+      /// How the gas leaves through openings of the wall.
+      struct Venting
+      {
+        /// The tube's inner cross-section [m^2].
+        double cross_section;
+        /// The discharge coefficient C_d of the openings.
+        double discharge_coefficient;
+      };
+
       /**
        * The wave of the gas @p gas in a tube of length @p tube_length
        * closed at both ends, minus @p outside_pressure [Pa], to
        * @p end_time [s]; both solver runs take place here (serial, a few
-       * seconds per ms of simulated time on 0.5 mm cells).
+       * seconds per ms of simulated time on 0.5 mm cells), or with
+       * @p venting through openings of the wall (set_openings()) into the
+       * outside pressure the closed tube's run goes on in prepare().
        */
       ReflectedTaylorWavePressure(const GasParameters &gas,
                                   double               outside_pressure,
                                   double               tube_length,
                                   double               end_time,
-                                  double               cell_size);
+                                  double               cell_size,
+                                  const std::optional<Venting> &venting = {});
+
+      /// An opening of the wall: its axial position [m] and area [m^2].
+      struct Opening
+      {
+        /// Axial position from the ignition end [m].
+        double position;
+        /// Open area [m^2].
+        double area;
+      };
+
+      /// The openings of the wall from now on (needs venting). The same on
+      /// every rank.
+      void
+      set_openings(const std::vector<Opening> &openings);
+
+      /// The mass of gas that has left through the openings [kg].
+      double
+      vented_mass() const;
+
+      /// Run the closed tube's solver on to the first row at or after
+      /// @p t (with venting; else the table is complete).
+      void
+      prepare(double t) override;
+
+      /// Write or read the state of the vented run (a checkpoint).
+      void
+      serialize(Archive &archive);
 
       double
       pressure(double x, double t) const override;
@@ -59,8 +109,12 @@ namespace meshfrac
 
     private:
       TaylorWavePressure incident;
-      TabulatedPressure  closed_tube;
-      TabulatedPressure  long_tube;
+      /// The closed tube's run and the table of its rows so far.
+      DetonationRows    closed_run;
+      TabulatedPressure closed_tube;
+      TabulatedPressure long_tube;
+      /// Cross-section of the tube with venting, 0 without [m^2].
+      double cross_section;
     };
   } // namespace Loading
 } // namespace meshfrac

@@ -38,6 +38,25 @@ namespace meshfrac
                 double                                 t,
                 const dealii::ArrayView<double>       &p) const override;
 
+      /// Extend the table by the row @p row of pressures at the stations at
+      /// the time @p t, later than the last row's.
+      void
+      append_row(double t, const std::vector<double> &row);
+
+      /// The time of the last row [s].
+      double
+      last_time() const
+      {
+        return table.times.back();
+      }
+
+      /// The table (for a checkpoint of an extended one).
+      PressureTable &
+      rows()
+      {
+        return table;
+      }
+
     private:
       /// Index n and weight w with value = (1 - w) v[n] + w v[n + 1].
       static std::pair<unsigned int, double>

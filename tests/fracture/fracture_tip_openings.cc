@@ -1,0 +1,67 @@
+// The vent area of the crack-tip model (CrackTipPropagation::openings(),
+// Loading/Venting; doc/theory.md section 5.6) on a body whose displacement
+// is a rigid translation plus a jump across an axial crack on the tube's
+// mid-surface (R_i = 19.76 mm, wall 0.89 mm): the faces either side of the
+// crack at angle 0 move apart by an opening d_n in the hoop direction and a
+// radial jump d_r (flaps bulging out), and slide past each other by d_t
+// along the crack, over the axial stretch 0.105 .. 0.115 m of a crack that
+// runs from 0.1 to 0.12 m. The area opened is the segment length times the
+// jump normal to the crack: 10 mm sqrt(d_n^2 + d_r^2) in all, exactly (up to
+// round-off) whatever d_t and the translation; nothing opens where the
+// faces do not move apart, and nothing where the body does not reach.
+
+#include "field_body.h"
+#include "tests.h"
+
+#include <cmath>
+#include <meshfrac/fracture/crack_tip_propagation.h>
+
+int
+main()
+{
+  using namespace dealii;
+  using namespace meshfrac::Fracture;
+  meshfrac_test::Log log;
+
+  const double  r_i = 19.76e-3, r_o = r_i + 0.89e-3, r_m = 0.5 * (r_i + r_o);
+  CrackTipSetup setup;
+  setup.surface = MidSurface::cylinder(r_i, r_o);
+  setup.cracks.push_back(
+    {{Point<3>(0.1, r_m, 0), Point<3>(0.12, r_m, 0)}, true, false});
+  setup.rayleigh_speed              = 2839;
+  const double              segment = 0.5e-3;
+  const CrackTipPropagation tips(FractureParameters(), setup, segment);
+
+  const double       d_n = 0.3e-3, d_r = 0.4e-3, d_t = 0.7e-3;
+  const Tensor<1, 3> shift({1e-4, -2e-4, 3e-4});
+  const auto         field = [&](const double x_end) {
+    return meshfrac_test::FieldBody([=](const Point<3> &X) {
+      std::optional<Tensor<1, 3>> u;
+      if (X[0] > x_end)
+        return u;
+      const double side =
+        X[0] > 0.105 && X[0] < 0.115 ? (X[2] > 0 ? 0.5 : -0.5) : 0;
+      // At angle 0 the hoop direction is +z and the radial one +y.
+      u = shift + side * Tensor<1, 3>({d_t, d_r, d_n});
+      return u;
+    });
+  };
+
+  const auto total = [&](const meshfrac_test::FieldBody &body) {
+    double sum = 0;
+    for (const auto &o : tips.openings(body))
+      sum += o.area;
+    return sum;
+  };
+  const double expected = 10e-3 * std::hypot(d_n, d_r);
+  const double area     = total(field(1));
+  log << "segments " << tips.cracks().segments().size() << ", opened area "
+      << std::setprecision(6) << area * 1e6 << " mm^2, expected "
+      << expected * 1e6 << " mm^2\n";
+  log.check(std::abs(area / expected - 1) < 1e-9,
+            "the opened area is the length times the normal jump");
+  log.check(total(field(0.11)) < 0.51 * expected &&
+              total(field(0.11)) > 0.49 * expected,
+            "a crack half outside the body opens half the area");
+  return log.status();
+}
