@@ -23,13 +23,17 @@
 //    unvented load by about the drop of linear acoustics, gamma C_d phi A /
 //    (2 S) (within a factor 2: the flow of the Taylor wave and the finite
 //    amplitude), and gas leaves only through the openings.
+// 3. Restart: the vented load written to a checkpoint half-way and read
+//    into a new one goes on to the same pressures, to the last bit.
 
 #include "tests.h"
 
 #include <cmath>
+#include <meshfrac/core/archive.h>
 #include <meshfrac/loading/reactive_euler_solver.h>
 #include <meshfrac/loading/reflected_taylor_wave_pressure.h>
 #include <meshfrac/loading/two_gamma_gas.h>
+#include <sstream>
 
 int
 main()
@@ -129,10 +133,18 @@ main()
     const double t_open   = 0.5 * L / U + 10e-6;
     unsigned int n_points = 0, n_different = 0;
     double       lowest_ratio = 1;
+    std::stringstream checkpoint;
+    double            t_checkpoint = 0;
     for (double t = 0; t <= end_time; t += 0.25e-6)
       {
         closed.prepare(t);
         vented.prepare(t);
+        if (t_checkpoint == 0 && t >= t_open + 20e-6)
+          {
+            t_checkpoint = t;
+            meshfrac::Archive out(static_cast<std::ostream &>(checkpoint));
+            vented.serialize(out);
+          }
         if (t >= t_open)
           vented.set_openings(
             {{0.5 * L - 2.5e-3, 0.5 * area}, {0.5 * L + 2.5e-3, 0.5 * area}});
@@ -170,6 +182,32 @@ main()
     log.check(vented.vented_mass() > 0.01 * gas_mass &&
                 std::abs(closed.vented_mass()) < 1e-12 * gas_mass,
               "gas leaves only through openings");
+
+    // 3. The restart (the openings of the last update are part of the
+    // state).
+    ReflectedTaylorWavePressure restarted(
+      gas_parameters, outside, L, end_time, reflection_cell_size, venting);
+    meshfrac::Archive in(static_cast<std::istream &>(checkpoint));
+    restarted.serialize(in);
+    ReflectedTaylorWavePressure again(
+      gas_parameters, outside, L, end_time, reflection_cell_size, venting);
+    unsigned int n_restart_different = 0;
+    for (double t = 0; t <= end_time; t += 0.25e-6)
+      {
+        again.prepare(t);
+        if (t >= t_open)
+          again.set_openings(
+            {{0.5 * L - 2.5e-3, 0.5 * area}, {0.5 * L + 2.5e-3, 0.5 * area}});
+        if (t > t_checkpoint)
+          {
+            restarted.prepare(t);
+            for (double x = 0; x <= L; x += 0.37e-3)
+              n_restart_different +=
+                restarted.pressure(x, t) != again.pressure(x, t);
+          }
+      }
+    log.check(n_restart_different == 0,
+              "the restarted vented load goes on as the uninterrupted one");
   }
   return log.status();
 }
