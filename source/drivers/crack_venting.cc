@@ -12,7 +12,7 @@ namespace meshfrac
       : load(load)
       , interval(interval)
       , file(directory + "/venting.csv",
-             {"time", "vent_area", "vented_mass"},
+             {"time", "vent_area", "vented_mass", "vent_pressure"},
              comm)
     {
     }
@@ -30,15 +30,19 @@ namespace meshfrac
       last_interval = now;
       std::vector<Loading::ReflectedTaylorWavePressure::Opening> openings;
       area = 0;
+      // The wall pressure over the openings, weighted by their areas.
+      double pressure = 0;
       for (const Fracture::CrackTipPropagation::Opening &o :
            tips.openings(body))
         if (o.area > 0)
           {
             openings.push_back({o.centre[0], o.area});
             area += o.area;
+            pressure += o.area * load.pressure(o.centre[0], time);
           }
       load.set_openings(openings);
-      file.add_row({time, area, load.vented_mass()});
+      file.add_row(
+        {time, area, load.vented_mass(), area > 0 ? pressure / area : 0.});
     }
 
 
