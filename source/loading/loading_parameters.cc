@@ -68,10 +68,10 @@ namespace meshfrac
           venting_names().name(LoadingParameters().venting),
           venting_names().pattern(),
           "Does the gas leave through the cracks? none: the load ignores "
-          "them; through cracks (Far end = closed, Solver/Type = EFG "
-          "explicit dynamics, Fracture/Propagation = crack tip opening "
-          "angle): the area the crack faces open (their jump across the "
-          "crack line times the segment length) vents the closed tube's "
+          "them; through cracks (Far end = closed, Solver/Method = EFG, "
+          "Analysis = explicit dynamics, Fracture/Propagation = crack tip "
+          "opening angle): the area the crack faces open (their jump across "
+          "the crack line times its length) vents the closed tube's "
           "run of the reactive Euler solver as choked or subsonic nozzle "
           "outflow into Outside pressure, so that the rarefaction of the "
           "escaping gas unloads the wall near the cracks (doc/theory.md "
