@@ -59,11 +59,12 @@ namespace meshfrac
         table.add_row(run.solver().time(), run.wall_pressures());
         run.advance_to_next_row();
         table.add_row(run.solver().time(), run.wall_pressures());
+        const double covered = run.solver().time();
         return TabulatedPressure(std::move(table),
                                  0,
                                  0,
                                  run.stations().back(),
-                                 table.times.back(),
+                                 covered,
                                  "Loading/Far end = closed");
       }
 
