@@ -109,6 +109,14 @@ namespace meshfrac
 
 
 
+    void
+    TabulatedPressure::serialize_rows(Archive &archive)
+    {
+      archive &table.times &table.pressures;
+    }
+
+
+
     std::pair<unsigned int, double>
     TabulatedPressure::locate(const std::vector<double> &grid,
                               const double               value)

@@ -206,7 +206,7 @@ namespace meshfrac
     {
       archive.section("ReflectedTaylorWavePressure");
       closed_run.serialize(archive);
-      archive &closed_tube.rows().times &closed_tube.rows().pressures;
+      closed_tube.serialize_rows(archive);
     }
 
 

@@ -1,6 +1,7 @@
 #ifndef meshfrac_loading_tabulated_pressure_h
 #define meshfrac_loading_tabulated_pressure_h
 
+#include <meshfrac/core/archive.h>
 #include <meshfrac/loading/pressure_history.h>
 #include <meshfrac/loading/pressure_table.h>
 
@@ -50,12 +51,9 @@ namespace meshfrac
         return table.times.back();
       }
 
-      /// The table (for a checkpoint of an extended one).
-      PressureTable &
-      rows()
-      {
-        return table;
-      }
+      /// Write or read the rows (a checkpoint of an extended table).
+      void
+      serialize_rows(Archive &archive);
 
     private:
       /// Index n and weight w with value = (1 - w) v[n] + w v[n + 1].
