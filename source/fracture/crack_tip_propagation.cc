@@ -42,6 +42,7 @@ namespace meshfrac
                       parameters.maximum_crack_speed :
                       setup.rayleigh_speed)
       , depths(setup.reading_depths)
+      , on_crack_line(criterion.tearing_weight > 0)
       , exclusion(parameters.opening_distance + segment_length)
       , through_cracks(setup.surface, segment_length, 0.25 * segment_length)
     {
@@ -98,6 +99,8 @@ namespace meshfrac
           Tensor<1, 3> m = cross_product_3d(surface.normal(p.point), t);
           m /= m.norm();
           add_face_points(p.point, m, offset, reading.points);
+          if (on_crack_line)
+            add_face_points(p.point, m, 2 * offset, reading.points);
           reading.normals.push_back(m);
           reading.directions.push_back(t / t.norm());
         }
@@ -150,6 +153,29 @@ namespace meshfrac
 
 
 
+    std::optional<Tensor<1, 3>>
+    CrackTipPropagation::tip_jump(
+      const std::vector<std::optional<Tensor<1, 3>>> &u,
+      const unsigned int                              first) const
+    {
+      const std::optional<Tensor<1, 3>> near = face_jump(u, first);
+      if (!on_crack_line || !near)
+        return near;
+      if (const auto far = face_jump(u, first + 2 * depths.size()))
+        return 2 * *near - *far;
+      return std::nullopt;
+    }
+
+
+
+    unsigned int
+    CrackTipPropagation::points_per_sample() const
+    {
+      return 2 * depths.size() * (on_crack_line ? 2 : 1);
+    }
+
+
+
     std::vector<ThroughCracks::Segment>
     CrackTipPropagation::evaluate(const CrackableBody &body, const double time)
     {
@@ -187,9 +213,10 @@ namespace meshfrac
           const unsigned int n       = reading.normals.size();
           const unsigned int start   = first;
           first += reading.points.size();
-          const unsigned int nd = depths.size();
-          if (std::none_of(u.begin() + start + 2 * nd * n,
-                           u.begin() + start + 2 * nd * n + nd,
+          const unsigned int nd     = depths.size();
+          const unsigned int stride = points_per_sample();
+          if (std::none_of(u.begin() + start + stride * n,
+                           u.begin() + start + stride * n + nd,
                            [](const auto &v) { return v.has_value(); }))
             {
               // The tip has left the body.
@@ -199,7 +226,7 @@ namespace meshfrac
           std::vector<double> opening(n), sliding(n), tearing(n);
           bool                complete = true;
           for (unsigned int k = 0; k < n && complete; ++k)
-            if (const auto jump = face_jump(u, start + 2 * nd * k))
+            if (const auto jump = tip_jump(u, start + stride * k))
               {
                 opening[k] = *jump * reading.normals[k];
                 sliding[k] = *jump * reading.directions[k];

@@ -220,7 +220,9 @@ namespace meshfrac
           "and tearing: also the faces' jump out of the wall's plane (a "
           "flap folding out tears the tip, mode III), the energy release "
           "rates added, G_III / G_I = (s_z / s_n)^2 / (1 + nu) for elastic "
-          "fields (doc/theory.md 4.9).");
+          "fields, the jump read on the crack line (extrapolated from two "
+          "offsets, so that flaps rotating about it do not tear; "
+          "doc/theory.md 4.9).");
         prm.declare_entry(
           "Maximum crack speed",
           "0",

@@ -24,7 +24,12 @@
 // The in-plane criterion (Tip loading = in plane) leaves the tearing out;
 // with Tip loading = in plane and tearing (nu = 0.33) the ratio is
 // sqrt(R_0^2 + c^2 / ((1 + nu) s_c^2)), R_0 the in-plane ratio and s_c the
-// critical slope (round-off).
+// critical slope (round-off). With both faces rotated about the crack line
+// (the folded flaps' motion) the out-of-plane jump read a tenth of a
+// segment d either side of the cut grows by 2 d sin(phi); read on the line
+// (2 J(d) - J(2 d), as the tips read with the tearing counted) it does not,
+// and the slopes are the profiles' (the field is linear in the offset but
+// for them; round-off).
 
 #include "field_body.h"
 #include "tests.h"
@@ -111,7 +116,8 @@ main()
   setup.poissons_ratio = 0.33;
   const auto read      = [&](const double              tearing,
                         const FractureParameters &entries =
-                          FractureParameters()) {
+                          FractureParameters(),
+                        const double phi = 0) {
     // At angle 0 the hoop direction is +z, the radial one +y; the tip runs
     // along +x, so m = n x t = -z and t x m = +y, and the face on the side
     // of +m (z < 0) minus the other is -r v.
@@ -119,8 +125,15 @@ main()
       const double behind = 0.12 - X[0];
       const double side =
         behind > 0 && behind < 2e-3 ? (X[2] > 0 ? 0.5 : -0.5) : 0;
+      // Both faces rotated by phi about the crack's line (the x axis
+      // through the mid-surface at angle 0).
+      const double       y = X[1] - r_m, z = X[2];
+      const Tensor<1, 3> rotation(
+        {0,
+         y * (std::cos(phi) - 1) - z * std::sin(phi),
+         y * std::sin(phi) + z * (std::cos(phi) - 1)});
       return std::optional<Tensor<1, 3>>(
-        shift + side * behind * Tensor<1, 3>({-b, -tearing, a}));
+        shift + rotation + side * behind * Tensor<1, 3>({-b, -tearing, a}));
     });
     CrackTipPropagation            reader(entries, setup, segment);
     reader.evaluate(profiles, 0);
@@ -154,5 +167,39 @@ main()
       << '\n';
   log.check(std::abs(torn / with_tearing - 1) < 1e-12,
             "with Tip loading = in plane and tearing the energies add");
+
+  // The faces rotated by phi about the crack line: read a tenth of a
+  // segment, d, either side of it, the rotation moves them apart out of the
+  // wall by 2 d sin(phi) at every sample, a tearing slope of
+  // 2 d sin(phi) sum r / sum r^2; read on the line (with the tearing
+  // counted, 2 J(d) - J(2 d)) the jump of this field, linear in the offset
+  // but for the faces' profiles, is the profiles' alone.
+  const double phi     = 0.3;
+  const auto   rotated = read(c, tearing_entries, phi).first;
+  log << "rotated by " << phi << " rad: read on the crack line, slopes "
+      << rotated.opening_slope << ", " << rotated.sliding_slope << ", "
+      << rotated.tearing_slope << '\n';
+  log.check(std::abs(rotated.opening_slope - a) < 1e-9 &&
+              std::abs(rotated.sliding_slope - b) < 1e-9 &&
+              std::abs(rotated.tearing_slope - c) < 1e-9 &&
+              std::abs(rotated.ratio / torn - 1) < 1e-7,
+            "read on the crack line, a rotation of the faces about it leaves "
+            "the slopes and the ratio");
+  criterion.distance = FractureParameters().opening_distance;
+  double sum_r = 0, sum_rr = 0;
+  for (const double r : criterion.sample_distances())
+    {
+      sum_r += r;
+      sum_rr += r * r;
+    }
+  const double artefact = 2 * 0.1 * segment * std::sin(phi) * sum_r / sum_rr;
+  const double offset_tearing =
+    read(c, FractureParameters(), phi).first.tearing_slope;
+  log << "read at the offset d the tearing slope is " << offset_tearing
+      << ", expected c + 2 d sin(phi) sum r / sum r^2 = " << c + artefact
+      << '\n';
+  log.check(std::abs(offset_tearing - c - artefact) < 1e-9,
+            "read at the offset d the rotation adds 2 d sin(phi) to the "
+            "out-of-plane jump");
   return log.status();
 }

@@ -180,10 +180,11 @@ namespace meshfrac
     private:
       /// The points at which the faces of tip @p tip are read: per sample
       /// distance behind it along its path, the face points of
-      /// add_face_points(); and the unit in-surface normal m of the tip's
-      /// direction t and t there. Last, the points just behind the tip on
-      /// its path at the reading depths: the tip has left the body where
-      /// none of them is in it.
+      /// add_face_points() at the offset d (and, read on the crack line, at
+      /// 2 d after them; points_per_sample() in all); and the unit in-surface
+      /// normal m of the tip's direction t and t there. Last, the points just
+      /// behind the tip on its path at the reading depths: the tip has left the
+      /// body where none of them is in it.
       struct Reading
       {
         std::vector<dealii::Point<3>>     points;
@@ -210,11 +211,31 @@ namespace meshfrac
       face_jump(const std::vector<std::optional<dealii::Tensor<1, 3>>> &u,
                 unsigned int first) const;
 
+      /**
+       * The jump of a tip's faces at one sample whose displacements @p u
+       * holds from @p first on in the order of reading_points(): the
+       * face_jump() a tenth of a segment either side of the cut; with the
+       * tearing counted, the jump on the crack line itself, extrapolated
+       * from the offsets d and 2 d as 2 J(d) - J(2 d), so that a rotation of
+       * the faces about the crack line (the folded flaps'), which moves
+       * points at the offset d by d times its angle, leaves no jump
+       * (doc/theory.md section 4.9). None where a face is not in the body.
+       */
+      std::optional<dealii::Tensor<1, 3>>
+      tip_jump(const std::vector<std::optional<dealii::Tensor<1, 3>>> &u,
+               unsigned int first) const;
+
+      /// The number of reading points per sample behind a tip.
+      unsigned int
+      points_per_sample() const;
+
       const CrackTipCriterion criterion;
       const bool              branching;
       const double            half_angle;
       const double            speed_limit;
       const std::vector<double> depths;
+      /// Are the tips' faces read on the crack line (tip_jump())?
+      const bool on_crack_line;
       /// No crack starts this close to another [m].
       const double                        exclusion;
       ThroughCracks                       through_cracks;
