@@ -97,6 +97,12 @@ class Run:
         self.static = (self.P_cj - self.p_out) * self.r_m / (self.E * self.h)
         self.omega = math.sqrt(self.E / self.rho) / self.r_m
         self.period = 2 * math.pi / self.omega
+        # Under the Taylor wave the gauges ring as the breathing ring until
+        # the front reaches the far end (then its reflection, or the open
+        # end's rarefaction, loads the wall).
+        self.travel_end = (
+            number(prm, "Geometry/Tube length") / self.U_cj
+            if prm.get("Loading/Model") == "Taylor wave" else None)
 
     def wall_pressure(self, x, t):
         """The Taylor-Zeldovich wall pressure behind a CJ detonation
@@ -300,7 +306,8 @@ def gauge_positions(prm):
 def gauge_measures(run, time, strain):
     """Arrival, first peak (the largest strain within one breathing period
     of the arrival) and the mean period of the oscillation about its
-    one-period moving average behind the front (upward crossings)."""
+    one-period moving average behind the front (upward crossings), until
+    the front reaches the far end under the Taylor wave."""
     result = {"arrival": None, "peak": None, "period": None}
     start = next((k for k, e in enumerate(strain)
                   if e >= 0.1 * run.static), None)
@@ -313,7 +320,11 @@ def gauge_measures(run, time, strain):
     half = window // 2
     crossings = []
     previous = None
-    for k in range(start + half, len(strain) - half):
+    stop = len(strain)
+    if getattr(run, "travel_end", None) is not None:
+        stop = next((k for k, t in enumerate(time) if t > run.travel_end),
+                    stop)
+    for k in range(start + half, stop - half):
         mean = sum(strain[k - half:k + half + 1]) / (2 * half + 1)
         value = strain[k] - mean
         if (previous is not None and previous < 0 <= value and
