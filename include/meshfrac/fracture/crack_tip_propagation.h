@@ -217,8 +217,9 @@ namespace meshfrac
        * face_jump() a tenth of a segment either side of the cut; with the
        * tearing counted, the jump on the crack line itself, extrapolated
        * from the offsets d and 2 d as 2 J(d) - J(2 d), so that a rotation of
-       * the faces about the crack line (the folded flaps'), which moves
-       * points at the offset d by d times its angle, leaves no jump
+       * the faces by phi about the crack line (the folded flaps'), which
+       * moves points at the offset d by d sin(phi) out of the wall, leaves
+       * no jump
        * (doc/theory.md section 4.9). None where a face is not in the body.
        */
       std::optional<dealii::Tensor<1, 3>>
