@@ -32,6 +32,11 @@
 //   the wall, doc/theory.md section 4.7, which crack_statistics checks on
 //   circumferential facets).
 //
+// - run again with Fracture/Evaluation interval = 5 (the stress criterion
+//   that starts new cracks read every 5 steps; the tips are read at every
+//   step), crack_tips.csv is the same bit for bit: nothing nucleates here,
+//   and the interval does not touch the tips.
+//
 // Same output on 1 and 2 ranks (the tips' decisions are collective).
 
 #include "explicit_test_tools.h"
@@ -47,8 +52,7 @@ main(int argc, char **argv)
 {
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   meshfrac_test::Log                       log;
-  meshfrac_test::run_meshfrac(R"(set Output directory = result
-subsection Geometry
+  const std::string                        input = R"(subsection Geometry
   set Tube length = 0.06
   set Notch axial position = 0.03
   subsection Mesh
@@ -83,7 +87,13 @@ subsection Explicit dynamics
   set Output interval     = 5e-6
   set Statistics interval = 0.5e-6
 end
-)");
+)";
+  meshfrac_test::run_meshfrac("set Output directory = result\n" + input);
+  meshfrac_test::run_meshfrac("set Output directory = result_interval\n" +
+                              input +
+                              "subsection Fracture\n"
+                              "  set Evaluation interval = 5\n"
+                              "end\n");
 
   const meshfrac::Material::MaterialParameters material;
   const double c_R = meshfrac::Fracture::plane_stress_rayleigh_speed(
@@ -178,5 +188,10 @@ end
       << ", crack_circumferential_extent " << extent << '\n';
   log.check(std::abs(row_extent - extent) <= 1e-9 * std::max(extent, 1e-3),
             "statistics.csv's crack_extent is the summary's extent");
+
+  const auto every_fifth =
+    meshfrac_test::read_csv_by_name("result_interval/crack_tips.csv");
+  log.check(every_fifth == tips,
+            "with the nucleation read every 5 steps the tips are the same");
   return log.status();
 }
