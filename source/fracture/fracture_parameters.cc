@@ -131,7 +131,11 @@ namespace meshfrac
         prm.declare_entry("Evaluation interval",
                           "1",
                           Integer(),
-                          "Evaluate the criterion every this many steps.");
+                          "Evaluate the stress criterion every this many "
+                          "steps. With the crack-tip model it only starts "
+                          "new cracks (the tips are read at every step), so "
+                          "it delays a nucleation by at most this many steps "
+                          "less one (doc/theory.md 4).");
         prm.declare_entry(
           "Facet size factor",
           "0.5",
