@@ -42,7 +42,6 @@ namespace meshfrac
                       parameters.maximum_crack_speed :
                       setup.rayleigh_speed)
       , depths(setup.reading_depths)
-      , on_crack_line(criterion.tearing_weight > 0)
       , exclusion(parameters.opening_distance + segment_length)
       , through_cracks(setup.surface, segment_length, 0.25 * segment_length)
     {
@@ -99,7 +98,7 @@ namespace meshfrac
           Tensor<1, 3> m = cross_product_3d(surface.normal(p.point), t);
           m /= m.norm();
           add_face_points(p.point, m, offset, reading.points);
-          if (on_crack_line)
+          if (on_crack_line())
             add_face_points(p.point, m, 2 * offset, reading.points);
           reading.normals.push_back(m);
           reading.directions.push_back(t / t.norm());
@@ -159,7 +158,7 @@ namespace meshfrac
       const unsigned int                              first) const
     {
       const std::optional<Tensor<1, 3>> near = face_jump(u, first);
-      if (!on_crack_line || !near)
+      if (!on_crack_line() || !near)
         return near;
       if (const auto far = face_jump(u, first + 2 * depths.size()))
         return 2 * *near - *far;
@@ -171,7 +170,7 @@ namespace meshfrac
     unsigned int
     CrackTipPropagation::points_per_sample() const
     {
-      return 2 * depths.size() * (on_crack_line ? 2 : 1);
+      return 2 * depths.size() * (on_crack_line() ? 2 : 1);
     }
 
 

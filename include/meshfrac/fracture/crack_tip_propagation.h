@@ -219,8 +219,8 @@ namespace meshfrac
        * from the offsets d and 2 d as 2 J(d) - J(2 d), so that a rotation of
        * the faces by phi about the crack line (the folded flaps'), which
        * moves points at the offset d by d sin(phi) out of the wall, leaves
-       * no jump
-       * (doc/theory.md section 4.9). None where a face is not in the body.
+       * no jump (doc/theory.md section 4.9). None where a face is not in
+       * the body.
        */
       std::optional<dealii::Tensor<1, 3>>
       tip_jump(const std::vector<std::optional<dealii::Tensor<1, 3>>> &u,
@@ -230,13 +230,19 @@ namespace meshfrac
       unsigned int
       points_per_sample() const;
 
+      /// Are the tips' faces read on the crack line (tip_jump())? With the
+      /// tearing counted.
+      bool
+      on_crack_line() const
+      {
+        return criterion.tearing_weight > 0;
+      }
+
       const CrackTipCriterion criterion;
       const bool              branching;
       const double            half_angle;
       const double            speed_limit;
       const std::vector<double> depths;
-      /// Are the tips' faces read on the crack line (tip_jump())?
-      const bool on_crack_line;
       /// No crack starts this close to another [m].
       const double                        exclusion;
       ThroughCracks                       through_cracks;
